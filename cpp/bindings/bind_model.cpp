@@ -1,0 +1,235 @@
+#include <cmath>
+
+#include "bindings.hpp"
+#include "pivotplan/common/error.hpp"
+#include "pivotplan/model/default_robot.hpp"
+
+namespace py = pybind11;
+
+namespace pivotplan::bindings {
+
+Eigen::Isometry3d toIsometry(const Eigen::Matrix4d& X, const std::string& what) {
+  if (!X.allFinite()) throw InputError(what + ": pose has a non-finite entry");
+  const Eigen::Matrix3d R = X.topLeftCorner<3, 3>();
+  if (!(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-6) || R.determinant() < 0 ||
+      !X.row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1)))
+    throw InputError(what + ": pose is not a rigid transform (4x4, orthonormal rotation)");
+  Eigen::Isometry3d out;
+  out.matrix() = X;
+  return out;
+}
+
+namespace {
+Eigen::VectorXd checkedQ(const PyRobotModel& self, const Eigen::VectorXd& q) {
+  checkConfiguration(self.model, q);
+  return q;
+}
+}  // namespace
+
+void bind_model(py::module_& m) {
+  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+
+  py::enum_<Shape::Type>(m, "ShapeType", "Kind of collision shape.")
+      .value("Box", Shape::Type::Box)
+      .value("Cylinder", Shape::Type::Cylinder)
+      .value("Sphere", Shape::Type::Sphere)
+      .value("Capsule", Shape::Type::Capsule)
+      .value("Mesh", Shape::Type::Mesh);
+
+  py::class_<Shape>(m, "Shape",
+                    "A collision shape in its own frame S (box centred, cylinder and capsule "
+                    "along z_S). Lengths in metres.")
+      .def_static("box", &Shape::box, py::arg("sx"), py::arg("sy"), py::arg("sz"),
+                  "Box with edge lengths sx, sy, sz [m].")
+      .def_static("cylinder", &Shape::cylinder, py::arg("radius"), py::arg("length"),
+                  "Cylinder of radius [m] and length [m] along z.")
+      .def_static("sphere", &Shape::sphere, py::arg("radius"), "Sphere of radius [m].")
+      .def_static("capsule", &Shape::capsule, py::arg("radius"), py::arg("length"),
+                  "Capsule: radius [m], length of the segment along z [m].")
+      .def_static("mesh", &Shape::mesh, py::arg("path"),
+                  py::arg("scale") = Eigen::Vector3d::Ones(), "Mesh file (STL, OBJ, DAE).")
+      .def_readonly("type", &Shape::type, "ShapeType.")
+      .def_readonly("size", &Shape::size, "Box edge lengths [m].")
+      .def_readonly("radius", &Shape::radius, "Radius [m].")
+      .def_readonly("length", &Shape::length, "Length along z [m].")
+      .def_readonly("mesh_path", &Shape::mesh_path, "Mesh file path.")
+      .def_readonly("scale", &Shape::scale, "Mesh scale per axis.")
+      .def("__repr__", [](const Shape& s) {
+        return std::string("Shape.") + to_string(s.type) + "(...)";
+      });
+
+  py::class_<CollisionGeometry>(m, "CollisionGeometry",
+                                "A shape fixed on a body: X_BS is its pose in the body frame.")
+      .def_readonly("body", &CollisionGeometry::body, "Body index.")
+      .def_readonly("name", &CollisionGeometry::name, "'<link>/<k>' or the object's name.")
+      .def_readonly("shape", &CollisionGeometry::shape, "The Shape.")
+      .def_property_readonly(
+          "X_BS", [](const CollisionGeometry& g) { return toMatrix(g.X_BS); },
+          "Pose of the shape in the body frame (4x4).");
+
+  py::class_<PyRobotModel>(m, "RobotModel",
+                           "Whole-body kinematic model: URDF -> KDL chain root..tip, plus the "
+                           "virtual pivot joint while an object is attached.")
+      .def_static(
+          "from_urdf",
+          [](const std::string& path, const std::string& root, const std::string& tip,
+             const std::vector<std::string>& finger_joints, double max_gripper_opening,
+             const Eigen::Vector3d& pivot_axis, double pivot_velocity_limit) {
+            ModelOptions o;
+            o.finger_joints = finger_joints;
+            o.max_gripper_opening = max_gripper_opening;
+            o.gripper_opening = max_gripper_opening;
+            o.pivot_axis_T = pivot_axis;
+            o.pivot_velocity_limit = pivot_velocity_limit;
+            return PyRobotModel(RobotModel::fromUrdfFile(path, root, tip, o));
+          },
+          py::arg("path"), py::arg("root"), py::arg("tip"),
+          py::arg("finger_joints") = std::vector<std::string>{},
+          py::arg("max_gripper_opening") = 0.11,
+          py::arg("pivot_axis") = Eigen::Vector3d::UnitX(),
+          py::arg("pivot_velocity_limit") = 1.0,
+          "Load a URDF file and extract the chain root..tip. finger_joints are prismatic joints "
+          "off the chain frozen at half the gripper opening [m]; pivot_axis is the closing axis "
+          "in the tip frame; pivot_velocity_limit in rad/s. Raises ValueError naming the file, "
+          "link or joint on bad input.")
+      .def_static(
+          "_load_default",
+          [](const std::string& urdf_path) { return PyRobotModel(DefaultRobot::load(urdf_path)); },
+          py::arg("urdf_path"), "Load the bundled robot from its URDF path (use default()).")
+      .def_property_readonly("dof", [](const PyRobotModel& s) { return s.model.dof(); },
+                             "Number of degrees of freedom (pivot joint included while held).")
+      .def_property_readonly("robot_dof", [](const PyRobotModel& s) { return s.model.robotDof(); },
+                             "Number of robot dofs (the pivot joint excluded).")
+      .def_property_readonly(
+          "joint_names",
+          [](const PyRobotModel& s) {
+            std::vector<std::string> n;
+            for (const auto& j : s.model.joints()) n.push_back(j.name);
+            return n;
+          },
+          "Names of the dofs in q order.")
+      .def_property_readonly(
+          "joint_types",
+          [](const PyRobotModel& s) {
+            std::vector<std::string> n;
+            for (const auto& j : s.model.joints()) n.push_back(to_string(j.type));
+            return n;
+          },
+          "Types of the dofs: 'revolute', 'continuous' or 'prismatic'.")
+      .def_property_readonly("lower", [](const PyRobotModel& s) { return s.model.lowerLimits(); },
+                             "Lower position limits [rad or m]; -inf for continuous joints.")
+      .def_property_readonly("upper", [](const PyRobotModel& s) { return s.model.upperLimits(); },
+                             "Upper position limits [rad or m]; +inf for continuous joints.")
+      .def_property_readonly(
+          "velocity_limits", [](const PyRobotModel& s) { return s.model.velocityLimits(); },
+          "Velocity limits [rad/s or m/s].")
+      .def_property_readonly(
+          "frames",
+          [](const PyRobotModel& s) {
+            std::vector<std::string> n;
+            for (const auto& b : s.model.bodies()) n.push_back(b.name);
+            return n;
+          },
+          "Names of all frames (links, and the object while attached), parents first.")
+      .def_property_readonly("root", [](const PyRobotModel& s) { return s.model.rootName(); },
+                             "Root frame W.")
+      .def_property_readonly(
+          "tip", [](const PyRobotModel& s) { return s.model.body(s.model.tipBody()).name; },
+          "Tip frame T (the tool frame between the fingertips).")
+      .def_property_readonly(
+          "source", [](const PyRobotModel& s) { return s.model.sourceName(); },
+          "The URDF file the model came from.")
+      .def_property_readonly(
+          "collision_geometries",
+          [](const PyRobotModel& s) { return s.model.collisionGeometries(); },
+          "Collision geometry of the links and of the attached object.")
+      .def(
+          "frame_parent",
+          [](const PyRobotModel& s, const std::string& frame) {
+            const int p = s.model.body(s.model.bodyIndex(frame)).parent;
+            return p < 0 ? std::string() : s.model.body(p).name;
+          },
+          py::arg("frame"), "The parent frame of a frame ('' for the root).")
+      .def_property(
+          "gripper_opening", [](const PyRobotModel& s) { return s.model.gripperOpening(); },
+          [](PyRobotModel& s, double v) {
+            s.model.setGripperOpening(v);
+            s.rebuild();
+          },
+          "Distance between the finger pads [m] (the fingers are frozen at half of it).")
+      .def_property_readonly(
+          "pivot_index", [](const PyRobotModel& s) { return s.model.pivotDof(); },
+          "Index of the pivot joint in q, -1 when no object is attached.")
+      .def_property_readonly(
+          "has_object", [](const PyRobotModel& s) { return s.model.hasObject(); },
+          "True while an object is attached.")
+      .def(
+          "attach_object",
+          [](PyRobotModel& s, double mass, const Eigen::Vector3d& cog, const Shape& shape,
+             std::optional<Eigen::Matrix4d> X_OS, double width, const std::string& name) {
+            AttachedObject o;
+            o.name = name;
+            o.mass = mass;
+            o.p_OCog = cog;
+            o.shape = shape;
+            if (X_OS) o.X_OS = toIsometry(*X_OS, "attach_object X_OS");
+            o.width = width;
+            s.model.attachObject(o);
+            s.rebuild();
+          },
+          py::arg("mass"), py::arg("cog"), py::arg("shape"), py::arg("X_OS") = py::none(),
+          py::arg("width") = 0.0, py::arg("name") = "object",
+          "Attach a grasped object through the pivot joint: mass [kg], cog = CoG offset from "
+          "the grasp point in the object frame O [m], shape with pose X_OS in O (default "
+          "identity), width between the pads when grasped [m] (0: keep the opening). The "
+          "pivot joint 'pivot_joint' becomes the last dof.")
+      .def(
+          "detach_object",
+          [](PyRobotModel& s) {
+            s.model.detachObject();
+            s.rebuild();
+          },
+          "Remove the attached object and the pivot joint.")
+      .def_property_readonly(
+          "object_mass", [](const PyRobotModel& s) { return s.model.object().mass; },
+          "Mass of the attached object [kg] (ValueError if none).")
+      .def_property_readonly(
+          "object_cog", [](const PyRobotModel& s) { return s.model.object().p_OCog; },
+          "CoG offset from the grasp point in O [m] (ValueError if none).")
+      .def(
+          "forward_kinematics",
+          [](PyRobotModel& s, const Eigen::VectorXd& q, const std::string& frame) {
+            const int b = s.model.bodyIndex(frame);
+            forwardKinematics(s.model, s.data, checkedQ(s, q));
+            return toMatrix(s.data.X_WB[b]);
+          },
+          py::arg("q"), py::arg("frame"),
+          "Pose X_WF of a frame in the root frame W (4x4) for q [rad, m].")
+      .def(
+          "frame_poses",
+          [](PyRobotModel& s, const Eigen::VectorXd& q) {
+            forwardKinematics(s.model, s.data, checkedQ(s, q));
+            py::dict out;
+            for (int i = 0; i < s.model.numBodies(); ++i)
+              out[py::str(s.model.body(i).name)] = toMatrix(s.data.X_WB[i]);
+            return out;
+          },
+          py::arg("q"), "Poses of all frames in W: dict name -> 4x4.")
+      .def(
+          "jacobian",
+          [](PyRobotModel& s, const Eigen::VectorXd& q, const std::string& frame,
+             std::optional<Eigen::Vector3d> point) {
+            const int b = s.model.bodyIndex(frame);
+            if (point && !point->allFinite()) throw InputError("jacobian: point is not finite");
+            forwardKinematics(s.model, s.data, checkedQ(s, q));
+            Matrix6Xd J(6, s.model.dof());
+            pointJacobian(s.model, s.data, b, point ? *point : Eigen::Vector3d::Zero(), J);
+            return J;
+          },
+          py::arg("q"), py::arg("frame"), py::arg("point") = py::none(),
+          "Geometric Jacobian (6 x dof) of a point fixed on the frame, given in the frame's "
+          "coordinates [m] (default its origin). Rows: linear velocity x y z [m/s], angular "
+          "velocity x y z [rad/s], both in W.");
+}
+
+}  // namespace pivotplan::bindings

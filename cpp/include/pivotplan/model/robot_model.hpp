@@ -1,0 +1,155 @@
+// The whole-body kinematic model: URDF (urdfdom) -> KDL tree (kdl_parser) -> chain root..tip,
+// plus the virtual pivot joint between the fingertips and a grasped object.
+//
+// Frames (monogram notation): W is the model root (world/map); B a body (link) frame; T the
+// tool frame between the fingertips (the chain tip); O the grasped object's frame, which turns
+// about the pivot axis relative to T by the pivot joint angle.
+//
+// Degrees of freedom are the movable joints on the chain root..tip, in chain order, followed by
+// the pivot joint while an object is attached. Joints of the tree off the chain (fingers, say)
+// are frozen: finger joints at half the gripper opening, all others at zero.
+#pragma once
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "pivotplan/model/shape.hpp"
+
+namespace pivotplan {
+
+enum class JointType { Fixed, Revolute, Continuous, Prismatic };
+const char* to_string(JointType type);
+
+/// A degree of freedom.
+struct JointInfo {
+  std::string name;
+  JointType type = JointType::Revolute;
+  double lower = 0.0;           ///< Position limit [rad or m]; -inf for continuous joints.
+  double upper = 0.0;           ///< Position limit [rad or m]; +inf for continuous joints.
+  double velocity_limit = 0.0;  ///< [rad/s or m/s], > 0.
+  int body = -1;                ///< The body this joint moves (its child link).
+};
+
+/// A rigid frame of the model (one per URDF link, plus "object" while an object is attached).
+/// Its pose is X_WB = X_WP * X_PJ * M(axis_J, q), P the parent body, M the joint motion
+/// (rotation about or translation along axis_J, a unit vector in the joint frame J).
+struct Body {
+  std::string name;
+  int parent = -1;                   ///< Parent body index, -1 for the root.
+  JointType joint_type = JointType::Fixed;
+  std::string joint_name;            ///< URDF joint from the parent (empty for the root).
+  Eigen::Isometry3d X_PJ = Eigen::Isometry3d::Identity();  ///< Joint origin in the parent.
+  Eigen::Vector3d axis_J = Eigen::Vector3d::UnitZ();       ///< Joint axis in J (unit).
+  int dof = -1;                      ///< Index into q, or -1 for a fixed or frozen joint.
+  double frozen_value = 0.0;         ///< Position of a frozen (non-chain) joint [rad or m].
+};
+
+/// The grasped object, hanging from the pivot joint. Given in the object frame O, whose origin
+/// is the grasp point (the pivot, between the fingertips) and whose x axis is the pivot axis.
+struct AttachedObject {
+  std::string name = "object";
+  double mass = 0.0;                                    ///< [kg], >= 0.
+  Eigen::Vector3d p_OCog = Eigen::Vector3d::Zero();     ///< CoG offset from the grasp point [m].
+  Shape shape;                                          ///< Collision shape.
+  Eigen::Isometry3d X_OS = Eigen::Isometry3d::Identity();  ///< Pose of the shape in O.
+  double width = 0.0;  ///< Width between the finger pads when grasped [m]; 0: keep the opening.
+};
+
+/// Options of the model that are not in the URDF.
+struct ModelOptions {
+  /// Prismatic finger joints off the chain; each is frozen at half the gripper opening.
+  std::vector<std::string> finger_joints;
+  double gripper_opening = 0.0;      ///< Distance between the finger pads [m].
+  double max_gripper_opening = 0.11; ///< [m]
+  Eigen::Vector3d pivot_axis_T = Eigen::Vector3d::UnitX();  ///< Pivot (closing) axis in T.
+  double pivot_velocity_limit = 1.0; ///< [rad/s]
+};
+
+/// Immutable kinematic model apart from its explicit edit operations (attach/detach an object,
+/// set the opening); after an edit, make a new KinematicsData. Copyable (a value type).
+class RobotModel {
+ public:
+  /// Parse a URDF file. Throws InputError naming the file, or the link, on any problem.
+  static RobotModel fromUrdfFile(const std::string& path, const std::string& root,
+                                 const std::string& tip, const ModelOptions& options = {});
+  /// Parse URDF text; `source` names it in error messages; relative mesh paths resolve
+  /// against `base_dir`.
+  static RobotModel fromUrdfString(const std::string& urdf, const std::string& root,
+                                   const std::string& tip, const ModelOptions& options = {},
+                                   const std::string& source = "<string>",
+                                   const std::string& base_dir = ".");
+
+  // --- structure ---------------------------------------------------------------------------
+  int dof() const { return static_cast<int>(joints_.size()); }
+  int numBodies() const { return static_cast<int>(bodies_.size()); }
+  const std::vector<JointInfo>& joints() const { return joints_; }
+  const std::vector<Body>& bodies() const { return bodies_; }
+  const Body& body(int index) const { return bodies_.at(index); }
+  /// Body index of a frame name; throws InputError listing close names if unknown.
+  int bodyIndex(const std::string& name) const;
+  bool hasBody(const std::string& name) const { return body_index_.count(name) > 0; }
+  /// Index of a dof by joint name; throws InputError if unknown.
+  int jointIndex(const std::string& name) const;
+  const std::string& rootName() const { return bodies_[0].name; }
+  int tipBody() const { return tip_body_; }
+  const std::string& sourceName() const { return source_; }
+  /// Chain joints in order as KDL extracted them (movable ones are the dofs before the pivot).
+  const std::vector<std::string>& chainSegments() const { return chain_segments_; }
+  /// The URDF text this model was built from (for reference solvers in tests).
+  const std::string& urdf() const { return urdf_; }
+
+  /// Number of dofs on the robot (the pivot joint excluded).
+  int robotDof() const { return robot_dof_; }
+  /// Collision geometry of the links (from the URDF) and of the attached object.
+  const std::vector<CollisionGeometry>& collisionGeometries() const { return geometries_; }
+  /// The body indices on the path root..b that carry a dof (b's supporting joints).
+  const std::vector<int>& supportingBodies(int b) const { return supports_.at(b); }
+  /// True if the dof moves body b.
+  bool dofMovesBody(int dof, int b) const;
+
+  Eigen::VectorXd lowerLimits() const;
+  Eigen::VectorXd upperLimits() const;
+  Eigen::VectorXd velocityLimits() const;
+
+  // --- the grasp -----------------------------------------------------------------------------
+  const ModelOptions& options() const { return options_; }
+  /// Opening between the finger pads [m], 0 <= opening <= max_gripper_opening.
+  void setGripperOpening(double opening);
+  double gripperOpening() const { return options_.gripper_opening; }
+  /// Attach an object at the tool frame through the pivot joint (dof() grows by one).
+  /// Throws InputError on a negative mass, a non-finite CoG or a bad shape.
+  void attachObject(const AttachedObject& object);
+  /// Remove the object and the pivot joint; no-op if none is attached.
+  void detachObject();
+  bool hasObject() const { return object_body_ >= 0; }
+  const AttachedObject& object() const;
+  /// Body index of the object frame O, -1 if none.
+  int objectBody() const { return object_body_; }
+  /// Dof index of the pivot joint, -1 if none.
+  int pivotDof() const { return hasObject() ? robot_dof_ : -1; }
+
+ private:
+  RobotModel() = default;
+  void finalize();  // recompute supports_, frozen values and geometry lists
+
+  std::string source_;
+  std::string urdf_;
+  std::vector<Body> bodies_;
+  std::vector<JointInfo> joints_;
+  std::unordered_map<std::string, int> body_index_;
+  std::vector<std::vector<int>> supports_;
+  std::vector<CollisionGeometry> link_geometries_;
+  std::vector<CollisionGeometry> geometries_;
+  std::vector<std::string> chain_segments_;
+  ModelOptions options_;
+  AttachedObject object_;
+  int tip_body_ = -1;
+  int object_body_ = -1;
+  int robot_dof_ = 0;
+};
+
+}  // namespace pivotplan

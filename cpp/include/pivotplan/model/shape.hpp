@@ -1,0 +1,44 @@
+// Collision shapes of links, of the grasped object and of the environment.
+#pragma once
+#include <string>
+
+#include <Eigen/Geometry>
+
+namespace pivotplan {
+
+/// A collision primitive or mesh, expressed in its own frame S.
+/// Box: centred at S, edges along S's axes. Cylinder and capsule: axis along z_S, centred at S.
+/// Mesh: vertices in S (scaled by `scale`).
+struct Shape {
+  enum class Type { Box, Cylinder, Sphere, Capsule, Mesh };
+  Type type = Type::Box;
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();   ///< Box edge lengths [m].
+  double radius = 0.0;                              ///< Cylinder, sphere, capsule radius [m].
+  double length = 0.0;                              ///< Cylinder, capsule length along z_S [m].
+  std::string mesh_path;                            ///< Mesh file (STL, OBJ, DAE), absolute.
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< Mesh scale per axis [-].
+
+  static Shape box(double sx, double sy, double sz);
+  static Shape cylinder(double radius, double length);
+  static Shape sphere(double radius);
+  static Shape capsule(double radius, double length);
+  static Shape mesh(const std::string& path, const Eigen::Vector3d& scale = Eigen::Vector3d::Ones());
+
+  /// Radius [m] of the smallest sphere about S's origin that contains the shape (mesh: 0 until
+  /// the collision world has loaded it).
+  double bounding_radius() const;
+  /// Throws InputError naming `what` if a dimension is non-finite or not positive.
+  void validate(const std::string& what) const;
+};
+
+const char* to_string(Shape::Type type);
+
+/// A shape rigidly attached to a body B of the robot model, at pose X_BS.
+struct CollisionGeometry {
+  int body = -1;                                        ///< Body index in the RobotModel.
+  std::string name;                                     ///< "<link>/<k>" for URDF geometry.
+  Shape shape;
+  Eigen::Isometry3d X_BS = Eigen::Isometry3d::Identity();  ///< Pose of S in the body frame B.
+};
+
+}  // namespace pivotplan

@@ -1,0 +1,1 @@
+# Sources of the collision area (paths relative to cpp/).

@@ -1,0 +1,1 @@
+# Sources of the planner area (paths relative to cpp/).

@@ -1,0 +1,1 @@
+# Sources of the switching area (paths relative to cpp/).

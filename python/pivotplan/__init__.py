@@ -1,0 +1,35 @@
+"""pivotplan: manipulation planning and grasp control for shelf replenishment by gripper pivoting.
+
+The C++ core lives in the private extension ``pivotplan._core``; this package re-exports it and
+adds the pure-Python layer (scenes, knowledge base, experiments, CLI, plots).
+"""
+from __future__ import annotations
+
+from importlib import metadata as _metadata
+
+from . import _core
+from ._core import CollisionGeometry, InputError, RobotModel, Shape, ShapeType
+from ._data import data_path
+
+try:
+    __version__ = _metadata.version("pivotplan")
+except _metadata.PackageNotFoundError:  # running from a source tree (PYTHONPATH=python)
+    __version__ = _core.version()
+
+
+def _default_robot() -> RobotModel:
+    """The bundled Donbot-like robot: base x, y, yaw + UR5 + WSG-50-like gripper (9 dofs)."""
+    return RobotModel._load_default(str(data_path("urdf/donbot.urdf")))
+
+
+RobotModel.default = staticmethod(_default_robot)
+
+__all__ = [
+    "CollisionGeometry",
+    "InputError",
+    "RobotModel",
+    "Shape",
+    "ShapeType",
+    "data_path",
+    "__version__",
+]
