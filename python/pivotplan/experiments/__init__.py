@@ -7,6 +7,7 @@ writes JSON (and plots where it has them) under ``--out``. Register it in ``EXPE
 from __future__ import annotations
 
 import importlib
+import importlib.util
 
 # Sub-command name -> module (imported lazily so that a slow import never slows --help).
 EXPERIMENTS: dict[str, str] = {}

@@ -1,0 +1,93 @@
+"""Schema checks for the YAML data files: every error names the file and the field."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+
+class SchemaError(ValueError):
+    """A data file does not match its schema; the message names the file and field."""
+
+
+def load_yaml(path: str | Path) -> Any:
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as exc:
+        raise FileNotFoundError(f"{path}: cannot be read ({exc.strerror})") from None
+    try:
+        return yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        raise SchemaError(f"{path}: not valid YAML{where}: {getattr(exc, 'problem', exc)}") from None
+
+
+class Fields:
+    """Typed access to one mapping of a data file, with errors naming `where.field`."""
+
+    def __init__(self, data: Any, where: str):
+        if not isinstance(data, dict):
+            raise SchemaError(f"{where}: expected a mapping, got {type(data).__name__}")
+        self.data = data
+        self.where = where
+        self._used: set[str] = set()
+
+    def has(self, key: str) -> bool:
+        return key in self.data
+
+    def _get(self, key: str, default: Any) -> Any:
+        self._used.add(key)
+        if key not in self.data:
+            if default is _REQUIRED:
+                raise SchemaError(f"{self.where}.{key}: missing")
+            return default
+        return self.data[key]
+
+    def number(self, key: str, default: Any = None, *, positive: bool = False,
+               nonnegative: bool = False) -> float:
+        v = self._get(key, _REQUIRED if default is None else default)
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise SchemaError(f"{self.where}.{key}: expected a finite number, got {v!r}")
+        if positive and not v > 0:
+            raise SchemaError(f"{self.where}.{key}: must be > 0, got {v!r}")
+        if nonnegative and not v >= 0:
+            raise SchemaError(f"{self.where}.{key}: must be >= 0, got {v!r}")
+        return float(v)
+
+    def vector(self, key: str, n: int, default: Any = None) -> list[float]:
+        v = self._get(key, _REQUIRED if default is None else default)
+        if not isinstance(v, (list, tuple)) or len(v) != n:
+            raise SchemaError(f"{self.where}.{key}: expected a list of {n} numbers, got {v!r}")
+        out = []
+        for i, x in enumerate(v):
+            if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
+                raise SchemaError(f"{self.where}.{key}[{i}]: expected a finite number, got {x!r}")
+            out.append(float(x))
+        return out
+
+    def string(self, key: str, default: Any = None, choices: tuple[str, ...] | None = None) -> str:
+        v = self._get(key, _REQUIRED if default is None else default)
+        if not isinstance(v, str):
+            raise SchemaError(f"{self.where}.{key}: expected a string, got {v!r}")
+        if choices and v not in choices:
+            raise SchemaError(f"{self.where}.{key}: {v!r} is not one of {', '.join(choices)}")
+        return v
+
+    def mapping(self, key: str, default: Any = None) -> "Fields":
+        return Fields(self._get(key, _REQUIRED if default is None else default),
+                      f"{self.where}.{key}")
+
+    def raw(self, key: str, default: Any = None) -> Any:
+        return self._get(key, _REQUIRED if default is None else default)
+
+    def check_unknown(self) -> None:
+        unknown = sorted(set(self.data) - self._used)
+        if unknown:
+            raise SchemaError(f"{self.where}: unknown field(s) {', '.join(map(str, unknown))}")
+
+
+_REQUIRED = object()
