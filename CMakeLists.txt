@@ -28,4 +28,7 @@ option(PIVOTPLAN_DEV_INPLACE "Copy the extension into python/pivotplan for PYTHO
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(PivotplanDeps)
 
+if(PIVOTPLAN_BUILD_TESTS)
+  enable_testing()
+endif()
 add_subdirectory(cpp)

@@ -10,6 +10,8 @@ from importlib import metadata as _metadata
 from . import _core
 from ._core import CollisionGeometry, InputError, RobotModel, Shape, ShapeType
 from ._data import data_path
+from . import knowledge
+from .knowledge import KnowledgeBase, ObjectInfo
 
 try:
     __version__ = _metadata.version("pivotplan")
@@ -27,6 +29,8 @@ RobotModel.default = staticmethod(_default_robot)
 __all__ = [
     "CollisionGeometry",
     "InputError",
+    "KnowledgeBase",
+    "ObjectInfo",
     "RobotModel",
     "Shape",
     "ShapeType",

@@ -129,8 +129,16 @@ RobotModel RobotModel::fromUrdfString(const std::string& urdf_text, const std::s
     throw InputError(where + ": unknown root link '" + root + "'");
   if (!urdf_model->getLink(tip)) throw InputError(where + ": unknown tip link '" + tip + "'");
 
+  // The tip must lie below the root (KDL would also build a chain upwards, through reversed
+  // segments, which is not a kinematic chain of this robot).
+  bool below = false;
+  for (auto l = urdf_model->getLink(tip); l; l = l->getParent())
+    if (l->name == root) {
+      below = true;
+      break;
+    }
   KDL::Chain chain;
-  if (!tree.getChain(root, tip, chain))
+  if (!below || !tree.getChain(root, tip, chain))
     throw InputError(where + ": no chain from root link '" + root + "' to tip link '" + tip +
                      "' (is the tip below the root?)");
 
