@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Installs what is missing (scripts/install.sh --tests) and runs every test: the C++ tests
+# (ctest, in build/wheel) and the Python tests (pytest, against the installed package).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install.sh --tests
+VENV="${PIVOTPLAN_VENV:-.venv}"
+echo "pivotplan: C++ tests"
+ctest --test-dir build/wheel --output-on-failure -j2
+echo "pivotplan: Python tests"
+"$VENV/bin/python" -m pytest tests -q
