@@ -1,0 +1,138 @@
+// The velocity-resolved planner: each step builds a QP in the joint velocities from tasks
+// (soft, weighted) and limits (hard: joint limits, collision avoidance), solves it and
+// integrates q <- q + qd dt, until the goals are reached or a failure is detected.
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "pivotplan/collision/allowed_collision_matrix.hpp"
+#include "pivotplan/model/robot_model.hpp"
+#include "pivotplan/planner/environment.hpp"
+#include "pivotplan/planner/frame_tasks.hpp"
+#include "pivotplan/planner/limits.hpp"
+#include "pivotplan/planner/qp_solver.hpp"
+#include "pivotplan/planner/task.hpp"
+#include "pivotplan/planner/trajectory.hpp"
+
+namespace pivotplan {
+
+enum class PlanStatus {
+  Success = 0,
+  Infeasible,          ///< A step's QP had no solution.
+  Stuck,               ///< The robot stopped short of the goal (local minimum, blocked).
+  MaxSteps,            ///< The step budget ran out before the goal was reached.
+  SolverError,         ///< The QP solver failed numerically.
+  InvalidInput,        ///< A goal or the start state was unusable (NaN, out of limits, ...).
+  VerificationFailed,  ///< The independent check of the finished plan found a collision.
+};
+const char* to_string(PlanStatus status);
+
+struct PlannerOptions {
+  double dt = 0.05;                 ///< Step length [s].
+  int max_steps = 800;              ///< Per motion.
+  std::string solver = "";          ///< QP backend ("" = default, see makeQpSolver).
+  CartesianGains gains;             ///< Cartesian goals' gain, caps and tolerances.
+  JointLimitsOptions limits;        ///< Joint limits as velocity bounds.
+  double goal_weight = 1.0;         ///< Weight of the goals [-].
+  double pivot_weight = 100.0;      ///< Weight of the pivot verticality constraint [-].
+  double damping = 1e-3;            ///< Regularization of qd [-] (keeps H positive definite).
+  double base_cost = 3.0;           ///< Regularization cost of the base joints relative to the arm.
+  double pivot_cost = 0.1;          ///< Regularization cost of the pivot joint.
+  bool collisions = true;           ///< Collision avoidance on.
+  double influence_distance = 0.10; ///< Pairs closer than this get a damper row [m].
+  double security_margin = 0.015;   ///< Robot links vs environment and vs each other [m].
+  double object_margin = 0.005;     ///< The held object vs the environment [m].
+  double damper_gain = 0.5;         ///< Fraction of (d - margin) a step may close [-].
+  int stuck_steps = 15;             ///< Steps with |qd| below stuck_velocity = stuck.
+  double stuck_velocity = 2e-3;     ///< [rad/s or m/s], infinity norm.
+  int acm_samples = 2000;           ///< Random samples for the allowed-collision matrix.
+};
+
+/// One motion: goals that end it when all are reached, and what holds during it.
+struct Motion {
+  std::string name = "motion";
+  std::vector<std::shared_ptr<Task>> goals;  ///< All reached -> done.
+  std::vector<std::shared_ptr<Task>> extra;  ///< Further soft tasks (not checked for reached).
+  bool pivot_vertical = true;   ///< Keep a held object vertical (if one is attached).
+  bool lock_pivot = false;      ///< Hold the pivot joint still (the no-pivoting baseline).
+  std::vector<std::string> ignore;  ///< Environment objects not avoided in this motion.
+  /// Robot links that may touch `ignore`d objects only (others still avoid them): empty = all.
+  std::vector<std::string> ignore_links;
+};
+
+/// Time per step spent in each part [us], accumulated over a plan.
+struct StepTimings {
+  double kinematics_us = 0.0, distances_us = 0.0, build_us = 0.0, solve_us = 0.0;
+  long steps = 0;
+  long rows = 0;     ///< Inequality rows, summed over steps.
+  long pairs = 0;    ///< Distance pairs within the influence distance, summed over steps.
+};
+
+struct MotionResult {
+  PlanStatus status = PlanStatus::Success;
+  std::string reason;
+  int steps = 0;
+  double final_error = 0.0;        ///< Largest goal error at the end [m or rad].
+  double max_verticality_error = 0.0;  ///< Largest pivot angle error while held [rad].
+  double min_distance = 0.0;       ///< Smallest distance seen over the motion [m].
+  bool ok() const { return status == PlanStatus::Success; }
+};
+
+class MotionPlanner {
+ public:
+  /// Throws InputError on a bad environment or options.
+  MotionPlanner(RobotModel model, Environment environment, PlannerOptions options = {});
+  ~MotionPlanner();
+  MotionPlanner(MotionPlanner&&) noexcept;
+
+  const RobotModel& model() const { return model_; }
+  RobotModel& mutableModel() { return model_; }
+  /// Rebuild the collision world after attaching/detaching an object or editing the
+  /// environment (the allowed-collision matrix of the robot links is kept).
+  void refresh();
+  const Environment& environment() const { return environment_; }
+  Environment& mutableEnvironment() { return environment_; }
+  const PlannerOptions& options() const { return options_; }
+  /// Swap the QP backend by name.
+  void setSolver(std::unique_ptr<QpSolver> solver);
+  const QpSolver& solver() const { return *solver_; }
+
+  /// Plans one motion from q (model.dof() entries); appends samples to `out` mapped onto its
+  /// joint names (dofs of the model not in out.joint_names are dropped; out's joints missing
+  /// from the model keep their last value). On return q holds the final configuration.
+  /// Never throws for planning failures: they come back as a status with a reason.
+  MotionResult plan(const Motion& motion, Eigen::VectorXd& q, Trajectory& out, double& t);
+
+  /// Timings accumulated since the last reset.
+  const StepTimings& timings() const { return timings_; }
+  void resetTimings() { timings_ = StepTimings{}; }
+
+  /// Smallest signed distance over all checked pairs at q (no influence cut) [m]; names the
+  /// pair in `pair` if given. For the verification pass.
+  double minimumDistance(const Eigen::VectorXd& q, std::string* pair = nullptr);
+
+  /// The verification pass for samples planned by one motion (same ignore rules): interpolates
+  /// between consecutive samples so that no point of any link or of the object moves more than
+  /// `max_step` [m], computes exact distances and reports the first penetration. Returns true
+  /// if nothing penetrates; `min_distance` gets the smallest distance seen [m].
+  bool verify(const Motion& motion, const std::vector<Eigen::VectorXd>& samples,
+              double max_step, double* min_distance, std::string* reason);
+
+  /// The allowed-collision matrix of the robot links (computed once at construction).
+  const AllowedCollisionMatrix& allowedCollisions() const { return acm_; }
+
+ private:
+  struct Impl;
+  RobotModel model_;
+  Environment environment_;
+  PlannerOptions options_;
+  std::unique_ptr<QpSolver> solver_;
+  std::unique_ptr<Impl> impl_;
+  AllowedCollisionMatrix acm_;
+  StepTimings timings_;
+};
+
+}  // namespace pivotplan

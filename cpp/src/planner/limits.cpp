@@ -1,0 +1,28 @@
+#include "pivotplan/planner/limits.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pivotplan {
+
+void jointVelocityBounds(const StepContext& ctx, const JointLimitsOptions& options,
+                         const Eigen::VectorXi& locked, Eigen::Ref<Eigen::VectorXd> lb,
+                         Eigen::Ref<Eigen::VectorXd> ub) {
+  const auto& joints = ctx.model.joints();
+  for (int i = 0; i < ctx.model.dof(); ++i) {
+    const JointInfo& j = joints[i];
+    const double vmax = options.velocity_scale * j.velocity_limit;
+    double lo = -vmax, hi = vmax;
+    if (std::isfinite(j.lower)) {
+      const double q = ctx.data.q[i];
+      lo = std::max(lo, options.position_gain * (j.lower + options.position_margin - q) / ctx.dt);
+      hi = std::min(hi, options.position_gain * (j.upper - options.position_margin - q) / ctx.dt);
+      if (lo > hi) lo = hi = 0.5 * (lo + hi);  // outside the limits: move back inside
+    }
+    if (locked.size() == ctx.model.dof() && locked[i]) lo = hi = 0.0;
+    lb[i] = lo;
+    ub[i] = hi;
+  }
+}
+
+}  // namespace pivotplan

@@ -1,0 +1,342 @@
+#include "pivotplan/planner/motion_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <unordered_set>
+
+#include "pivotplan/collision/collision_world.hpp"
+#include "pivotplan/common/error.hpp"
+#include "pivotplan/model/kinematics.hpp"
+#include "pivotplan/planner/qp_builder.hpp"
+
+namespace pivotplan {
+
+const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::Success: return "success";
+    case PlanStatus::Infeasible: return "infeasible";
+    case PlanStatus::Stuck: return "stuck";
+    case PlanStatus::MaxSteps: return "max_steps";
+    case PlanStatus::SolverError: return "solver_error";
+    case PlanStatus::InvalidInput: return "invalid_input";
+    case PlanStatus::VerificationFailed: return "verification_failed";
+  }
+  return "?";
+}
+
+namespace {
+using Clock = std::chrono::steady_clock;
+inline double micros(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::micro>(b - a).count();
+}
+}  // namespace
+
+struct MotionPlanner::Impl {
+  Impl(const RobotModel& model, const Environment& env, const AllowedCollisionMatrix& acm)
+      : data(model), world(model, acm) {
+    for (const auto& o : env.objects) world.addEnvironmentObject(o.name, o.shape, o.X_WS);
+    env_names.reserve(env.objects.size());
+    for (const auto& o : env.objects) env_names.push_back(o.name);
+  }
+  KinematicsData data;
+  CollisionWorld world;
+  std::vector<std::string> env_names;
+  std::vector<DistancePair> pairs;
+  QpBuilder builder;
+  Eigen::VectorXd qd, cost;
+  Eigen::VectorXi locked;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Ja, Jb;
+  Eigen::RowVectorXd row;
+};
+
+namespace {
+// Which environment objects a motion ignores, and for which links.
+class IgnoreRule {
+ public:
+  IgnoreRule(const RobotModel& model, const std::vector<std::string>& env_names,
+             const Motion& motion)
+      : env_(env_names.size(), 0),
+        link_(model.numBodies(), motion.ignore_links.empty() ? 1 : 0) {
+    for (const auto& name : motion.ignore)
+      for (std::size_t e = 0; e < env_names.size(); ++e)
+        if (env_names[e] == name) env_[e] = 1;
+    for (const auto& name : motion.ignore_links)
+      if (model.hasBody(name)) link_[model.bodyIndex(name)] = 1;
+  }
+  bool operator()(const CollisionWorld& world, const DistancePair& p) const {
+    if (p.body_b >= 0 || !world.isEnvironment(p.b)) return false;
+    const int e = p.b - world.numRobotGeometries();
+    return env_[e] && link_[p.body_a];
+  }
+
+ private:
+  std::vector<char> env_, link_;
+};
+}  // namespace
+
+MotionPlanner::MotionPlanner(RobotModel model, Environment environment, PlannerOptions options)
+    : model_(std::move(model)), environment_(std::move(environment)), options_(options) {
+  environment_.validate();
+  if (!(options_.dt > 0) || !std::isfinite(options_.dt))
+    throw InputError("PlannerOptions.dt must be positive");
+  if (options_.max_steps <= 0) throw InputError("PlannerOptions.max_steps must be positive");
+  if (!(options_.influence_distance > options_.security_margin) ||
+      !(options_.security_margin >= 0) || !(options_.object_margin >= 0))
+    throw InputError("PlannerOptions: need influence_distance > security_margin >= 0");
+  if (!(options_.damper_gain > 0) || options_.damper_gain > 1)
+    throw InputError("PlannerOptions.damper_gain must be in (0, 1]");
+  if (!(options_.damping > 0)) throw InputError("PlannerOptions.damping must be positive");
+  solver_ = makeQpSolver(options_.solver.empty() ? defaultQpSolverName() : options_.solver);
+  AcmOptions acm_options;
+  acm_options.samples = options_.acm_samples;
+  acm_ = AllowedCollisionMatrix::compute(model_, acm_options);
+  refresh();
+}
+
+MotionPlanner::~MotionPlanner() = default;
+MotionPlanner::MotionPlanner(MotionPlanner&&) noexcept = default;
+
+void MotionPlanner::refresh() {
+  environment_.validate();
+  impl_ = std::make_unique<Impl>(model_, environment_, acm_);
+}
+
+void MotionPlanner::setSolver(std::unique_ptr<QpSolver> solver) {
+  if (!solver) throw InputError("setSolver: null solver");
+  solver_ = std::move(solver);
+}
+
+double MotionPlanner::minimumDistance(const Eigen::VectorXd& q, std::string* pair) {
+  checkConfiguration(model_, q);
+  forwardKinematics(model_, impl_->data, q);
+  impl_->world.update(impl_->data);
+  const DistancePair p = impl_->world.minDistance();
+  if (pair && p.a >= 0)
+    *pair = impl_->world.geometryName(p.a) + " - " + impl_->world.geometryName(p.b);
+  return p.distance;
+}
+
+MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Trajectory& out,
+                                 double& t) {
+  MotionResult result;
+  Impl& I = *impl_;
+  const int n = model_.dof();
+  if (q.size() != n || !q.allFinite()) {
+    result.status = PlanStatus::InvalidInput;
+    result.reason = motion.name + ": start configuration has " + std::to_string(q.size()) +
+                    " entries or a non-finite value (the model has " + std::to_string(n) +
+                    " dofs)";
+    return result;
+  }
+  // Map model dofs onto the trajectory's joints.
+  std::vector<int> to_out(n, -1);
+  for (int i = 0; i < n; ++i)
+    for (std::size_t k = 0; k < out.joint_names.size(); ++k)
+      if (out.joint_names[k] == model_.joints()[i].name) to_out[i] = static_cast<int>(k);
+  Eigen::VectorXd q_out = out.q.empty() ? Eigen::VectorXd::Zero(out.joint_names.size())
+                                        : out.q.back();
+  Eigen::VectorXd qd_out = Eigen::VectorXd::Zero(out.joint_names.size());
+  auto record = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
+    qd_out.setZero();
+    for (int i = 0; i < n; ++i)
+      if (to_out[i] >= 0) {
+        q_out[to_out[i]] = qq[i];
+        qd_out[to_out[i]] = vv[i];
+      }
+    out.push(t, q_out, qd_out);
+  };
+
+  const IgnoreRule ignore(model_, I.env_names, motion);
+  auto ignored = [&](const DistancePair& p) { return ignore(I.world, p); };
+
+  // Pivot handling.
+  const bool held = model_.hasObject();
+  std::unique_ptr<AxisAlignTask> pivot_task;
+  if (held && motion.pivot_vertical) {
+    pivot_task = std::make_unique<AxisAlignTask>(makePivotVerticalTask(model_, options_.gains));
+    pivot_task->weight = options_.pivot_weight;
+  }
+  I.locked.setZero(n);
+  if (held && motion.lock_pivot) I.locked[model_.pivotDof()] = 1;
+  I.cost.setOnes(n);
+  for (int i = 0; i < std::min(3, model_.robotDof()); ++i)
+    if (model_.joints()[i].name.rfind("odom_", 0) == 0) I.cost[i] = options_.base_cost;
+  if (held) I.cost[model_.pivotDof()] = options_.pivot_cost;
+  I.qd.setZero(n);
+  I.Ja.resize(3, n);
+  I.Jb.resize(3, n);
+  I.row.resize(n);
+
+  const StepContext ctx{model_, I.data, options_.dt};
+  const double max_pairs = 256;
+  int slow_steps = 0;
+  bool warm = false;
+  result.min_distance = std::numeric_limits<double>::infinity();
+  if (out.empty()) {
+    forwardKinematics(model_, I.data, q);
+    record(q, I.qd);
+  }
+
+  for (int step = 0; step <= options_.max_steps; ++step) {
+    const auto t0 = Clock::now();
+    forwardKinematics(model_, I.data, q);
+    const auto t1 = Clock::now();
+    if (held) result.max_verticality_error =
+        std::max(result.max_verticality_error, pivotVerticalityError(model_, I.data));
+
+    // Done?
+    bool all_reached = true;
+    double err = 0.0;
+    for (const auto& g : motion.goals) {
+      all_reached = all_reached && g->reached(ctx);
+      err = std::max(err, g->error(ctx));
+    }
+    result.final_error = err;
+    result.steps = step;
+    if (all_reached) return result;
+    if (step == options_.max_steps) {
+      result.status = PlanStatus::MaxSteps;
+      result.reason = motion.name + ": goal not reached in " + std::to_string(step) +
+                      " steps (error " + std::to_string(err) + ")";
+      return result;
+    }
+
+    // Distances.
+    I.pairs.clear();
+    if (options_.collisions) {
+      I.world.update(I.data);
+      I.world.computeDistances(options_.influence_distance, I.pairs);
+    }
+    const auto t2 = Clock::now();
+
+    // Build the QP.
+    I.builder.reset(n, static_cast<int>(std::min<std::size_t>(I.pairs.size(), max_pairs)));
+    for (const auto& g : motion.goals) {
+      g->weight = options_.goal_weight;
+      I.builder.addTask(*g, ctx);
+    }
+    for (const auto& x : motion.extra) I.builder.addTask(*x, ctx);
+    if (pivot_task) I.builder.addTask(*pivot_task, ctx);
+    I.builder.addDamping(options_.damping, I.cost);
+    QpProblem& qp = I.builder.problem();
+    jointVelocityBounds(ctx, options_.limits, I.locked, qp.lb, qp.ub);
+    int used_pairs = 0;
+    for (const DistancePair& p : I.pairs) {
+      if (ignored(p)) continue;
+      result.min_distance = std::min(result.min_distance, p.distance);
+      // d(distance)/dt = n . (v_B - v_A) >= -gain/dt * (d - margin)  (velocity damper)
+      const bool object_pair = p.body_a == model_.objectBody() || p.body_b == model_.objectBody();
+      const double margin =
+          object_pair && p.body_b < 0 ? options_.object_margin : options_.security_margin;
+      linearJacobianWorld(model_, I.data, p.body_a, p.p_WA, I.Ja);
+      I.row = -(p.n_W.transpose() * I.Ja);
+      if (p.body_b >= 0) {
+        linearJacobianWorld(model_, I.data, p.body_b, p.p_WB, I.Jb);
+        I.row += p.n_W.transpose() * I.Jb;
+      }
+      const double lo = -options_.damper_gain / options_.dt * (p.distance - margin);
+      if (I.row.squaredNorm() < 1e-18) continue;  // no dof moves this pair
+      if (!I.builder.addRow(I.row, lo, std::numeric_limits<double>::infinity())) break;
+      ++used_pairs;
+    }
+    QpProblem& problem = I.builder.finish();
+    const auto t3 = Clock::now();
+
+    const QpInfo info = solver_->solve(problem, I.qd, warm);
+    warm = true;
+    const auto t4 = Clock::now();
+    timings_.kinematics_us += micros(t0, t1);
+    timings_.distances_us += micros(t1, t2);
+    timings_.build_us += micros(t2, t3);
+    timings_.solve_us += micros(t3, t4);
+    timings_.steps += 1;
+    timings_.rows += problem.numRows();
+    timings_.pairs += used_pairs;
+
+    if (info.status != QpStatus::Solved) {
+      result.status = info.status == QpStatus::Infeasible ? PlanStatus::Infeasible
+                                                          : PlanStatus::SolverError;
+      result.reason = motion.name + ": step " + std::to_string(step) + " QP " +
+                      to_string(info.status) + " (" + std::to_string(problem.numRows()) +
+                      " collision rows)";
+      return result;
+    }
+    // Integrate.
+    q += I.qd * options_.dt;
+    t += options_.dt;
+    record(q, I.qd);
+
+    if (I.qd.lpNorm<Eigen::Infinity>() < options_.stuck_velocity) {
+      if (++slow_steps >= options_.stuck_steps) {
+        result.status = PlanStatus::Stuck;
+        result.reason = motion.name + ": stopped " + std::to_string(err) +
+                        " short of the goal (blocked by a limit or an obstacle)";
+        return result;
+      }
+    } else {
+      slow_steps = 0;
+    }
+  }
+  return result;
+}
+
+bool MotionPlanner::verify(const Motion& motion, const std::vector<Eigen::VectorXd>& samples,
+                           double max_step, double* min_distance, std::string* reason) {
+  Impl& I = *impl_;
+  const IgnoreRule ignore(model_, I.env_names, motion);
+  // Per body: radius about its origin that covers all its geometry [m].
+  std::vector<double> radius(model_.numBodies(), 0.0);
+  std::vector<char> has_geometry(model_.numBodies(), 0);
+  for (const auto& g : model_.collisionGeometries()) {
+    double r = g.X_BS.translation().norm() + g.shape.bounding_radius();
+    if (g.shape.type == Shape::Type::Mesh) r = g.X_BS.translation().norm() + 1.0;  // coarse
+    radius[g.body] = std::max(radius[g.body], r);
+    has_geometry[g.body] = 1;
+  }
+  KinematicsData a(model_), b(model_);
+  double dmin = std::numeric_limits<double>::infinity();
+  auto check = [&](const Eigen::VectorXd& q, std::size_t k) {
+    forwardKinematics(model_, I.data, q);
+    I.world.update(I.data);
+    I.pairs.clear();
+    I.world.computeDistances(options_.influence_distance, I.pairs);
+    for (const DistancePair& p : I.pairs) {
+      if (ignore(I.world, p)) continue;
+      dmin = std::min(dmin, p.distance);
+      if (p.distance < 0.0) {
+        if (reason)
+          *reason = motion.name + ": verification found " + I.world.geometryName(p.a) +
+                    " penetrating " + I.world.geometryName(p.b) + " by " +
+                    std::to_string(-p.distance) + " m near sample " + std::to_string(k);
+        return false;
+      }
+    }
+    return true;
+  };
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    if (k == 0) {
+      if (!check(samples[0], 0)) return false;
+      continue;
+    }
+    forwardKinematics(model_, a, samples[k - 1]);
+    forwardKinematics(model_, b, samples[k]);
+    double moved = 0.0;  // bound on any point's displacement over the segment [m]
+    for (int i = 0; i < model_.numBodies(); ++i) {
+      if (!has_geometry[i]) continue;
+      const double dp = (b.X_WB[i].translation() - a.X_WB[i].translation()).norm();
+      const double dth =
+          Eigen::AngleAxisd(b.X_WB[i].linear() * a.X_WB[i].linear().transpose()).angle();
+      moved = std::max(moved, dp + radius[i] * dth);
+    }
+    const int sub = std::max(1, static_cast<int>(std::ceil(moved / max_step)));
+    for (int s = 1; s <= sub; ++s) {
+      const double u = static_cast<double>(s) / sub;
+      if (!check((1 - u) * samples[k - 1] + u * samples[k], k)) return false;
+    }
+  }
+  if (min_distance) *min_distance = dmin;
+  return true;
+}
+
+}  // namespace pivotplan
