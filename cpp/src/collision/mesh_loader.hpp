@@ -1,0 +1,27 @@
+// Mesh files -> triangle pieces (private to the collision area).
+#pragma once
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace pivotplan::collision_detail {
+
+/// One sub-mesh of a file, vertices welded by position, in the shape frame S (node transforms
+/// and the scale applied).
+struct MeshPiece {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+  bool convex = false;  ///< Closed (every edge shared by two triangles) and convex.
+};
+
+/// Read an STL, OBJ or DAE file with assimp. Throws InputError naming `what` and the file if it
+/// is missing, unreadable, has no triangles or non-finite vertices.
+std::vector<MeshPiece> loadMeshPieces(const std::string& path, const Eigen::Vector3d& scale,
+                                      const std::string& what);
+
+/// Closed and convex test: every edge in exactly two triangles, and every vertex on one side of
+/// every (non-degenerate) triangle's plane within tol * (bounding box diagonal).
+bool isClosedConvex(const MeshPiece& piece, double tol = 1e-9);
+
+}  // namespace pivotplan::collision_detail
