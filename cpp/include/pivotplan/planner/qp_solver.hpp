@@ -4,6 +4,7 @@
 #pragma once
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -55,6 +56,8 @@ class QpSolver {
 std::unique_ptr<QpSolver> makeQpSolver(const std::string& name);
 /// The default backend's name.
 const char* defaultQpSolverName();
+/// All names makeQpSolver accepts, the default first.
+const std::vector<std::string>& qpSolverNames();
 
 /// Checks sizes and finiteness of a problem; returns false and a message naming the field.
 bool validateQp(const QpProblem& problem, std::string* message);

@@ -1,0 +1,135 @@
+// ProxqpSolver: QpProblem -> proxsuite::proxqp::dense::QP.
+#include "pivotplan/planner/proxqp_solver.hpp"
+
+#include <exception>
+#include <vector>
+
+#include <proxsuite/proxqp/dense/dense.hpp>
+
+#include "qp_internal.hpp"
+
+namespace pivotplan {
+
+namespace pq = proxsuite::proxqp;
+
+struct ProxqpSolver::Impl {
+  Options opts;
+  std::unique_ptr<pq::dense::QP<double>> qp;
+  int n = -1, n_eq = -1, n_in = -1;
+  std::vector<char> row_kind;  // 1 = equality, 0 = inequality: the structure the duals belong to
+  Eigen::MatrixXd Aeq, C;
+  Eigen::VectorXd b, l, u;
+  Eigen::VectorXd last_x;
+  bool have_last = false;
+
+  void configure() {
+    auto& s = qp->settings;
+    s.eps_abs = opts.eps_abs;
+    s.eps_rel = opts.eps_rel;
+    s.max_iter = opts.max_iter;
+    s.verbose = false;
+    s.compute_timings = false;
+  }
+
+  QpInfo solve(const QpProblem& p, Eigen::VectorXd& x, bool warm) {
+    QpInfo info;
+    if (!qp_detail::beginSolve(p, x, warm, info)) return info;
+    const int nv = p.numVariables();
+    const int m = p.numRows();
+    std::vector<char> kind(m);
+    int neq = 0;
+    for (int i = 0; i < m; ++i) neq += (kind[i] = qp_detail::isEqualityRow(p, i) ? 1 : 0);
+    const int nbox_rows = opts.box_as_rows ? nv : 0;
+    const int nin = m - neq + nbox_rows;
+
+    Aeq.resize(neq, nv);
+    b.resize(neq);
+    C.resize(nin, nv);
+    l.resize(nin);
+    u.resize(nin);
+    for (int i = 0, ie = 0, ii = 0; i < m; ++i) {
+      if (kind[i]) {
+        Aeq.row(ie) = p.A.row(i);
+        b(ie++) = p.lbA(i);
+      } else {
+        C.row(ii) = p.A.row(i);
+        l(ii) = p.lbA(i);
+        u(ii++) = p.ubA(i);
+      }
+    }
+    if (nbox_rows > 0) {
+      C.bottomRows(nv).setIdentity();
+      l.tail(nv) = p.lb;
+      u.tail(nv) = p.ub;
+    }
+
+    const bool box = !opts.box_as_rows;
+    const bool same_dims = qp && n == nv && n_eq == neq && n_in == nin;
+    const bool same_structure = same_dims && kind == row_kind;
+    const bool use_previous = warm && same_structure && have_last && last_x.size() == nv &&
+                              last_x == x;
+    try {
+      using OV = proxsuite::optional<Eigen::Ref<const Eigen::VectorXd>>;
+      OV lb_box = box ? OV(p.lb) : OV(proxsuite::nullopt);
+      OV ub_box = box ? OV(p.ub) : OV(proxsuite::nullopt);
+      if (!same_dims) {
+        qp = std::make_unique<pq::dense::QP<double>>(nv, neq, nin, box);
+        configure();
+        n = nv;
+        n_eq = neq;
+        n_in = nin;
+        qp->settings.initial_guess = pq::InitialGuessStatus::NO_INITIAL_GUESS;
+        qp->init(p.H, p.g, Aeq, b, C, l, u, lb_box, ub_box, true);
+      } else {
+        qp->settings.initial_guess =
+            use_previous ? pq::InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT
+                         : pq::InitialGuessStatus::NO_INITIAL_GUESS;
+        qp->update(p.H, p.g, Aeq, b, C, l, u, lb_box, ub_box, opts.update_preconditioner);
+      }
+      row_kind = kind;
+      if (use_previous) {
+        qp->settings.initial_guess = pq::InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT;
+        qp->solve();
+      } else if (warm) {
+        qp->solve(x, proxsuite::nullopt, proxsuite::nullopt);  // primal warm start only
+      } else {
+        qp->settings.initial_guess = pq::InitialGuessStatus::NO_INITIAL_GUESS;
+        qp->solve();
+      }
+    } catch (const std::exception&) {
+      qp.reset();
+      have_last = false;
+      info.status = QpStatus::NumericalError;
+      qp_detail::finishSolve(p, x, info);
+      return info;
+    }
+    const auto& r = qp->results;
+    switch (r.info.status) {
+      case pq::QPSolverOutput::PROXQP_SOLVED: info.status = QpStatus::Solved; break;
+      case pq::QPSolverOutput::PROXQP_MAX_ITER_REACHED: info.status = QpStatus::MaxIterations; break;
+      case pq::QPSolverOutput::PROXQP_PRIMAL_INFEASIBLE:
+      case pq::QPSolverOutput::PROXQP_SOLVED_CLOSEST_PRIMAL_FEASIBLE:
+        info.status = QpStatus::Infeasible;
+        break;
+      default: info.status = QpStatus::NumericalError; break;
+    }
+    info.iterations = static_cast<int>(r.info.iter);
+    x = r.x;
+    have_last = info.status == QpStatus::Solved;
+    if (have_last) last_x = x;
+    qp_detail::finishSolve(p, x, info);
+    return info;
+  }
+};
+
+ProxqpSolver::ProxqpSolver() : ProxqpSolver(Options{}) {}
+ProxqpSolver::ProxqpSolver(const Options& options) : impl_(std::make_unique<Impl>()) {
+  impl_->opts = options;
+}
+ProxqpSolver::~ProxqpSolver() = default;
+
+QpInfo ProxqpSolver::solve(const QpProblem& problem, Eigen::VectorXd& x, bool warm_start) {
+  return impl_->solve(problem, x, warm_start);
+}
+
+}  // namespace pivotplan
