@@ -7,3 +7,4 @@ list(APPEND PIVOTPLAN_SOURCES
   src/planner/environment.cpp
   src/planner/motion_planner.cpp
   src/planner/pick_and_place.cpp)
+include(${CMAKE_CURRENT_SOURCE_DIR}/src/planner/qp/sources.cmake)
