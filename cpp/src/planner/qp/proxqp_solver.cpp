@@ -3,6 +3,7 @@
 
 #include <exception>
 #include <vector>
+#include <cmath>
 
 #include <proxsuite/proxqp/dense/dense.hpp>
 
@@ -29,6 +30,46 @@ struct ProxqpSolver::Impl {
     s.max_iter = opts.max_iter;
     s.verbose = false;
     s.compute_timings = false;
+    // Measured on the tests' random planner-sized QPs: the duality-gap check is what makes
+    // eps_abs 1e-9 mean a 1e-7 accurate x (without it x was off by 5e-6 on tiny problems); the
+    // default eps_primal_inf 1e-4 declared a feasible warm-started QP infeasible; the BCL
+    // update rule made infeasibility detection run into max_iter.
+    s.check_duality_gap = true;
+    s.eps_duality_gap_abs = opts.eps_abs;
+    s.eps_duality_gap_rel = 0.0;
+    s.eps_primal_inf = 1e-8;
+    s.bcl_update = false;
+  }
+
+  /// ProxQP's duals diverge on an infeasible problem; their direction is then a Farkas
+  /// certificate: w with J'w = 0 and the support sum_i (ub_i w_i+ - lb_i w_i-) < 0, which proves
+  /// that no x satisfies lb <= Jx <= ub (J = rows and box). Checked here independently of ProxQP.
+  bool farkasCertificate(const QpProblem& p, const Eigen::VectorXd& y, const Eigen::VectorXd& z,
+                         bool box) const {
+    const int nv = p.numVariables();
+    Eigen::VectorXd w = Eigen::VectorXd::Zero(p.numRows() + nv);
+    for (int i = 0, ie = 0, ii = 0; i < p.numRows(); ++i) w(i) = row_kind[i] ? y(ie++) : z(ii++);
+    const int n_rows_in = p.numRows() - static_cast<int>(y.size());
+    w.tail(nv) = z.segment(n_rows_in, nv);  // box duals follow the row duals (box or as rows)
+    (void)box;
+    const double s = w.cwiseAbs().maxCoeff();
+    if (!(s > 0) || !std::isfinite(s)) return false;
+    w /= s;
+    const Eigen::VectorXd jw = p.A.transpose() * w.head(p.numRows()) + w.tail(nv);
+    double support = 0.0;
+    const double jscale = 1.0 + p.A.cwiseAbs().maxCoeff();
+    for (int k = 0; k < w.size(); ++k) {
+      const double lo = k < p.numRows() ? p.lbA(k) : p.lb(k - p.numRows());
+      const double hi = k < p.numRows() ? p.ubA(k) : p.ub(k - p.numRows());
+      if (w(k) > 1e-12) {
+        if (!std::isfinite(hi)) return false;
+        support += hi * w(k);
+      } else if (w(k) < -1e-12) {
+        if (!std::isfinite(lo)) return false;
+        support += lo * w(k);
+      }
+    }
+    return jw.cwiseAbs().maxCoeff() < 1e-6 * jscale * std::abs(support) && support < -1e-9;
   }
 
   QpInfo solve(const QpProblem& p, Eigen::VectorXd& x, bool warm) {
@@ -113,6 +154,8 @@ struct ProxqpSolver::Impl {
         break;
       default: info.status = QpStatus::NumericalError; break;
     }
+    if (info.status == QpStatus::MaxIterations && farkasCertificate(p, r.y, r.z, box))
+      info.status = QpStatus::Infeasible;
     info.iterations = static_cast<int>(r.info.iter);
     x = r.x;
     have_last = info.status == QpStatus::Solved;

@@ -6,8 +6,6 @@
 #include <functional>
 #include <limits>
 #include <random>
-#include <iostream>
-#include <cstdlib>
 
 #include <Eigen/Dense>
 
@@ -141,10 +139,6 @@ KktReport kktCheck(const QpProblem& p, const Eigen::VectorXd& x, double active_t
   for (size_t r = 0; r < rows.size(); ++r)
     if (side[r] != 0) rep.sign_violation = std::max(rep.sign_violation, -side[r] * lambda(r));
   rep.primal = qpViolation(p, x);
-  if (getenv("KKT_DEBUG")) {
-    std::cerr << "active " << rows.size() << " n " << x.size() << "\n";
-    for (size_t r = 0; r < rows.size(); ++r) std::cerr << rows[r] << ":" << side[r] << ":" << lambda(r) << " slack " << jx(rows[r]) - lo(rows[r]) << "/" << hi(rows[r]) - jx(rows[r]) << "\n";
-  }
   return rep;
 }
 
