@@ -96,6 +96,9 @@ void bind_model(py::module_& m) {
           "_load_default",
           [](const std::string& urdf_path) { return PyRobotModel(DefaultRobot::load(urdf_path)); },
           py::arg("urdf_path"), "Load the bundled robot from its URDF path (use default()).")
+      .def("copy", [](const PyRobotModel& s) { return PyRobotModel(s.model); },
+           "An independent copy of the model (attached object and opening included).")
+      .def("__copy__", [](const PyRobotModel& s) { return PyRobotModel(s.model); }, "copy()")
       .def_property_readonly("dof", [](const PyRobotModel& s) { return s.model.dof(); },
                              "Number of degrees of freedom (pivot joint included while held).")
       .def_property_readonly("robot_dof", [](const PyRobotModel& s) { return s.model.robotDof(); },

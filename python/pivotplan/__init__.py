@@ -12,6 +12,11 @@ from ._core import CollisionGeometry, InputError, RobotModel, Shape, ShapeType
 from ._data import data_path
 from . import knowledge
 from .knowledge import KnowledgeBase, ObjectInfo
+from . import scene, planner
+from .scene import Scene
+from .planner import (Planner, PlannerOptions, PickAndPlacePlan, Trajectory, axis_goal,
+                      joint_goal, modality_switch, orientation_goal, pose_goal, position_goal)
+from ._core import GraspMode, PlanStatus, SwitchEvent, SwitchRuntime
 
 try:
     __version__ = _metadata.version("pivotplan")
@@ -29,6 +34,21 @@ RobotModel.default = staticmethod(_default_robot)
 __all__ = [
     "CollisionGeometry",
     "InputError",
+    "GraspMode",
+    "PickAndPlacePlan",
+    "PlanStatus",
+    "Planner",
+    "PlannerOptions",
+    "Scene",
+    "SwitchEvent",
+    "SwitchRuntime",
+    "Trajectory",
+    "axis_goal",
+    "joint_goal",
+    "modality_switch",
+    "orientation_goal",
+    "pose_goal",
+    "position_goal",
     "KnowledgeBase",
     "ObjectInfo",
     "RobotModel",

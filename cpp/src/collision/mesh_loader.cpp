@@ -6,6 +6,8 @@
 #include <map>
 #include <tuple>
 
+#include <Eigen/Geometry>
+
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>

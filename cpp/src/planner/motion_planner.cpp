@@ -171,6 +171,8 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
   const StepContext ctx{model_, I.data, options_.dt};
   const double max_pairs = 256;
   int slow_steps = 0;
+  double best_error = std::numeric_limits<double>::infinity();
+  int best_step = 0;
   bool warm = false;
   result.min_distance = std::numeric_limits<double>::infinity();
   if (out.empty()) {
@@ -226,7 +228,8 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
       if (ignored(p)) continue;
       result.min_distance = std::min(result.min_distance, p.distance);
       // d(distance)/dt = n . (v_B - v_A) >= -gain/dt * (d - margin)  (velocity damper)
-      const bool object_pair = p.body_a == model_.objectBody() || p.body_b == model_.objectBody();
+      const bool object_pair =
+          held && (p.body_a == model_.objectBody() || p.body_b == model_.objectBody());
       const double margin =
           object_pair && p.body_b < 0 ? options_.object_margin : options_.security_margin;
       linearJacobianWorld(model_, I.data, p.body_a, p.p_WA, I.Ja);
@@ -262,11 +265,25 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
                       " collision rows)";
       return result;
     }
-    // Integrate.
+    // Integrate (locked dofs exactly still, whatever the solver's tolerance).
+    for (int i = 0; i < n; ++i)
+      if (I.locked[i]) I.qd[i] = 0.0;
     q += I.qd * options_.dt;
     t += options_.dt;
     record(q, I.qd);
 
+    // Stuck: no progress toward the goals for a while (blocked by a limit or an obstacle),
+    // or the robot has stopped.
+    if (err < best_error - std::max(1e-4, 1e-3 * best_error)) {
+      best_error = err;
+      best_step = step;
+    } else if (step - best_step > 4 * options_.stuck_steps) {
+      result.status = PlanStatus::Stuck;
+      result.reason = motion.name + ": no progress for " + std::to_string(step - best_step) +
+                      " steps, " + std::to_string(err) + " short of the goal (blocked by a " +
+                      "limit or an obstacle)";
+      return result;
+    }
     if (I.qd.lpNorm<Eigen::Infinity>() < options_.stuck_velocity) {
       if (++slow_steps >= options_.stuck_steps) {
         result.status = PlanStatus::Stuck;

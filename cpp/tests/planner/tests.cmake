@@ -1,1 +1,2 @@
 include(${CMAKE_CURRENT_SOURCE_DIR}/tests/planner/qp/tests.cmake)
+pivotplan_add_test(test_planner tests/planner/test_tasks.cpp tests/planner/test_motion_planner.cpp)

@@ -42,8 +42,9 @@
 
   <link name="base_link">
     <collision>
-      <origin xyz="0 0 0.30" rpy="0 0 0"/>
-      <geometry><box size="0.80 0.56 0.60"/></geometry>
+      <!-- 2 cm ground clearance: the wheels, not modelled, carry the body above the floor -->
+      <origin xyz="0 0 0.31" rpy="0 0 0"/>
+      <geometry><box size="0.80 0.56 0.58"/></geometry>
     </collision>
   </link>
   <joint name="base_footprint_joint" type="fixed">

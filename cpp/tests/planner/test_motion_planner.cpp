@@ -1,0 +1,216 @@
+// The velocity-resolved planner: convergence, collision avoidance, the pivot constraint, the
+// locked pivot, and failures reported as statuses (with a fake QP solver).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "pivotplan/model/kinematics.hpp"
+#include "pivotplan/planner/motion_planner.hpp"
+#include "planner_test_util.hpp"
+
+using namespace pivotplan;
+
+namespace {
+
+// A solver that records the problem and answers with a fixed status (or zero velocity).
+class FakeSolver : public QpSolver {
+ public:
+  explicit FakeSolver(QpStatus status) : status_(status) {}
+  std::string name() const override { return "fake"; }
+  QpInfo solve(const QpProblem& p, Eigen::VectorXd& x, bool) override {
+    last = p;
+    ++calls;
+    x = Eigen::VectorXd::Zero(p.numVariables());
+    QpInfo info;
+    info.status = status_;
+    return info;
+  }
+  QpProblem last;
+  int calls = 0;
+
+ private:
+  QpStatus status_;
+};
+
+PlannerOptions fastOptions() {
+  PlannerOptions o;
+  o.acm_samples = 300;
+  return o;
+}
+
+double maxVerticality(MotionPlanner& planner, const Trajectory& tr) {
+  const RobotModel& m = planner.model();
+  KinematicsData d(m);
+  double worst = 0.0;
+  for (const auto& q : tr.q) {
+    forwardKinematics(m, d, q);
+    worst = std::max(worst, pivotVerticalityError(m, d));
+  }
+  return worst;
+}
+
+}  // namespace
+
+TEST(MotionPlanner, ReachableGoalConverges) {
+  MotionPlanner planner(test::robot(), test::floorOnly(), fastOptions());
+  const RobotModel& m = planner.model();
+  Eigen::VectorXd q = test::startQ(m);
+  const Eigen::Vector3d goal(0.9, 0.3, 0.55);
+  Motion motion;
+  motion.goals.push_back(std::make_shared<PositionTask>(m.tipBody(), goal));
+  motion.goals.push_back(std::make_shared<AxisAlignTask>(m.tipBody(), Eigen::Vector3d::UnitZ(),
+                                                         Eigen::Vector3d(0, 0, -1)));
+  Trajectory tr = test::emptyTrajectory(m);
+  double t = 0.0;
+  const MotionResult r = planner.plan(motion, q, tr, t);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_GT(r.steps, 5);
+  // the final configuration's FK (independently computed) is at the goal within tolerance
+  KinematicsData d(m);
+  forwardKinematics(m, d, tr.q.back());
+  EXPECT_LT((d.X_WB[m.tipBody()].translation() - goal).norm(), 2e-3);
+  EXPECT_NEAR(t, tr.t.back(), 1e-12);
+  // the samples integrate the velocities: q_{k+1} = q_k + qd_{k+1} dt
+  for (int k = 0; k + 1 < tr.size(); ++k)
+    ASSERT_LT((tr.q[k + 1] - tr.q[k] - tr.qd[k + 1] * planner.options().dt).norm(), 1e-12);
+  // and respect the velocity limits
+  const Eigen::VectorXd vmax = m.velocityLimits();
+  for (const auto& qd : tr.qd) ASSERT_TRUE((qd.cwiseAbs().array() <= vmax.array() + 1e-6).all());
+}
+
+TEST(MotionPlanner, CollisionConstraintKeepsTheGripperOutOfABox) {
+  Environment env = test::floorOnly();
+  EnvironmentObject box;
+  box.name = "box";
+  box.shape = Shape::box(0.4, 0.4, 0.3);
+  box.X_WS.translation() = Eigen::Vector3d(0.7, 0.1, 0.45);  // top at 0.60, under the tool
+  env.objects.push_back(box);
+  PlannerOptions opt = fastOptions();
+  MotionPlanner planner(test::robot(), env, opt);
+  const RobotModel& m = planner.model();
+  Eigen::VectorXd q = test::startQ(m);
+  Motion motion;
+  // drive the tool straight down into the box
+  motion.goals.push_back(std::make_shared<PositionTask>(m.tipBody(), Eigen::Vector3d(0.6, 0.1, 0.40)));
+  Trajectory tr = test::emptyTrajectory(m);
+  double t = 0.0;
+  const MotionResult r = planner.plan(motion, q, tr, t);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(r.status == PlanStatus::Stuck || r.status == PlanStatus::MaxSteps) << r.reason;
+  // the planner got close, and never closer than the margin (checked by exact distances)
+  double closest = 1e9;
+  for (const auto& qs : tr.q) closest = std::min(closest, planner.minimumDistance(qs));
+  EXPECT_GT(closest, 0.0);
+  EXPECT_GT(closest, opt.security_margin - 3e-3);
+  KinematicsData d(m);
+  forwardKinematics(m, d, tr.q.back());
+  EXPECT_LT(d.X_WB[m.tipBody()].translation().z(), 0.857 - 0.05);  // it did move down
+  // Without collision avoidance the same motion goes through the box.
+  opt.collisions = false;
+  MotionPlanner blind(test::robot(), env, opt);
+  Eigen::VectorXd q2 = test::startQ(m);
+  Trajectory tr2 = test::emptyTrajectory(m);
+  t = 0.0;
+  EXPECT_TRUE(blind.plan(motion, q2, tr2, t).ok());
+  EXPECT_LT(blind.minimumDistance(tr2.q.back()), 0.0);
+}
+
+TEST(MotionPlanner, PivotKeepsTheObjectVerticalWhileTheGripperTurns) {
+  RobotModel m = test::robot();
+  m.attachObject(test::bottle());
+  MotionPlanner planner(m, test::floorOnly(), fastOptions());
+  Eigen::VectorXd q = test::startQ(planner.model());
+  KinematicsData d(planner.model());
+  forwardKinematics(planner.model(), d, q);
+  const Eigen::Isometry3d X_WT = d.X_WB[planner.model().tipBody()];
+  // turn the gripper by 90 degrees about its closing axis (vertical -> horizontal)
+  const Eigen::Matrix3d R_goal = X_WT.linear() * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX()).matrix();
+  Motion motion;
+  motion.goals.push_back(std::make_shared<OrientationTask>(planner.model().tipBody(), R_goal));
+  motion.goals.push_back(std::make_shared<PositionTask>(planner.model().tipBody(),
+                                                        X_WT.translation() + Eigen::Vector3d(0, 0, 0.1)));
+  Trajectory tr = test::emptyTrajectory(planner.model());
+  double t = 0.0;
+  const MotionResult r = planner.plan(motion, q, tr, t);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  EXPECT_LT(maxVerticality(planner, tr), 0.02);
+  EXPECT_NEAR(r.max_verticality_error, maxVerticality(planner, tr), 1e-9);
+  // the pivot took up the whole turn, in the opposite sense
+  EXPECT_NEAR(tr.q.back()[planner.model().pivotDof()], -M_PI / 2, 0.02);
+}
+
+TEST(MotionPlanner, LockedPivotHoldsItsAngle) {
+  RobotModel m = test::robot();
+  m.attachObject(test::bottle());
+  MotionPlanner planner(m, test::floorOnly(), fastOptions());
+  Eigen::VectorXd q = test::startQ(planner.model());
+  q[planner.model().pivotDof()] = 0.25;
+  Motion motion;
+  motion.lock_pivot = true;
+  motion.goals.push_back(std::make_shared<PositionTask>(planner.model().tipBody(),
+                                                        Eigen::Vector3d(0.8, -0.2, 0.7)));
+  Trajectory tr = test::emptyTrajectory(planner.model());
+  double t = 0.0;
+  const MotionResult r = planner.plan(motion, q, tr, t);
+  ASSERT_TRUE(r.ok()) << r.reason;
+  for (const auto& qs : tr.q) ASSERT_DOUBLE_EQ(qs[planner.model().pivotDof()], 0.25);
+}
+
+TEST(MotionPlanner, FailuresComeBackAsStatusesWithReasons) {
+  MotionPlanner planner(test::robot(), test::floorOnly(), fastOptions());
+  const RobotModel& m = planner.model();
+  auto fake = std::make_unique<FakeSolver>(QpStatus::Infeasible);
+  FakeSolver* f = fake.get();
+  planner.setSolver(std::move(fake));
+  Motion motion;
+  motion.name = "reach";
+  motion.goals.push_back(std::make_shared<PositionTask>(m.tipBody(), Eigen::Vector3d(0.9, 0, 0.6)));
+  Eigen::VectorXd q = test::startQ(m);
+  Trajectory tr = test::emptyTrajectory(m);
+  double t = 0.0;
+  MotionResult r = planner.plan(motion, q, tr, t);
+  EXPECT_EQ(r.status, PlanStatus::Infeasible);
+  EXPECT_NE(r.reason.find("reach"), std::string::npos);
+  EXPECT_EQ(f->calls, 1);
+  // the problem it was given: H symmetric positive definite, bounds = the velocity limits
+  const QpProblem& p = f->last;
+  EXPECT_LT((p.H - p.H.transpose()).norm(), 1e-12);
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(p.H).eigenvalues().minCoeff(), 0.0);
+  const Eigen::VectorXd vmax = m.velocityLimits();
+  for (int i = 0; i < m.dof(); ++i) {
+    EXPECT_LE(p.ub[i], vmax[i] + 1e-12);
+    EXPECT_GE(p.lb[i], -vmax[i] - 1e-12);
+  }
+  // A solver that returns zero velocity: the planner notices it is stuck.
+  planner.setSolver(std::make_unique<FakeSolver>(QpStatus::Solved));
+  q = test::startQ(m);
+  tr = test::emptyTrajectory(m);
+  r = planner.plan(motion, q, tr, t);
+  EXPECT_EQ(r.status, PlanStatus::Stuck);
+  EXPECT_EQ(r.steps + 1, planner.options().stuck_steps);
+  // Bad start configurations.
+  Eigen::VectorXd bad = test::startQ(m);
+  bad[2] = std::nan("");
+  EXPECT_EQ(planner.plan(motion, bad, tr, t).status, PlanStatus::InvalidInput);
+  Eigen::VectorXd short_q = Eigen::VectorXd::Zero(3);
+  EXPECT_EQ(planner.plan(motion, short_q, tr, t).status, PlanStatus::InvalidInput);
+}
+
+TEST(MotionPlanner, UnreachableGoalFailsWithoutThrowing) {
+  PlannerOptions opt = fastOptions();
+  opt.max_steps = 200;
+  RobotModel m = test::robot();
+  MotionPlanner planner(m, test::floorOnly(), opt);
+  // a joint goal beyond the elbow's limit: the limit holds, the goal is never reached
+  Motion motion;
+  motion.goals.push_back(std::make_shared<JointTask>(std::vector<int>{m.jointIndex("elbow_joint")},
+                                                     Eigen::VectorXd::Constant(1, 3.5)));
+  Eigen::VectorXd q = test::startQ(m);
+  Trajectory tr = test::emptyTrajectory(m);
+  double t = 0.0;
+  const MotionResult r = planner.plan(motion, q, tr, t);
+  EXPECT_FALSE(r.ok());
+  for (const auto& qs : tr.q) ASSERT_LE(qs[m.jointIndex("elbow_joint")], M_PI);
+}

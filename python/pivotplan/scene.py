@@ -1,0 +1,316 @@
+"""Scenes: the static environment (floor, desk, shelf gondola), pick spots and place spots.
+
+A scene file is YAML (see ``data/scenes/*.yaml``)::
+
+    version: 1
+    name: shelf
+    objects:                       # static obstacles
+      - name: floor
+        shape: {type: box, size: [8, 8, 0.02]}      # or cylinder {radius, length}, sphere {radius}
+        pose: {xyz: [0, 0, -0.01], rpy: [0, 0, 0]}  # [m], [rad] (roll, pitch, yaw about x, y, z)
+    pick_spots:                    # where objects stand before the pick
+      floor_1: {xy: [0.85, 0.3], surface: floor, forward: [1, 0, 0]}
+    place_spots:                   # where they go
+      layer_0.60: {xy: [2.25, 0.0], surface: layer_0.60, forward: [1, 0, 0]}
+    assignments:                   # default (pick, place) per object
+      A: [floor_1, layer_0.60]
+    robot_start: {base: [0, 0, 0], arm: [0, -1.8, 1.9, -1.7, -1.57, 0]}
+
+A spot's ``surface`` names the obstacle the object stands on: the object's bottom is put on that
+obstacle's top face at ``xy``; ``forward`` is the horizontal direction the gripper tilts toward
+for positive angles (into the shelf at a place spot).
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from ._data import data_path
+from ._yaml import Fields, SchemaError, load_yaml
+
+# Layer heights of the shelf gondola [m] (top faces), as in the paper's experiments.
+SHELF_LAYERS = (0.2, 0.6, 0.93, 1.31)
+DESK_HEIGHTS = (0.2, 0.72, 1.31)
+# A start posture with the gripper pointing down in front of the robot (UR5 joints) [rad].
+DEFAULT_ARM_START = (0.0, -1.9, 1.9, -math.pi / 2, -math.pi / 2, 0.0)
+
+
+def rpy_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
+    """R = Rz(yaw) Ry(pitch) Rx(roll) (URDF convention)."""
+    cr, sr, cp, sp, cy, sy = (math.cos(roll), math.sin(roll), math.cos(pitch), math.sin(pitch),
+                              math.cos(yaw), math.sin(yaw))
+    return np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                     [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                     [-sp, cp * sr, cp * cr]])
+
+
+def pose_matrix(xyz, rpy=(0.0, 0.0, 0.0)) -> np.ndarray:
+    X = np.eye(4)
+    X[:3, :3] = rpy_matrix(*rpy)
+    X[:3, 3] = xyz
+    return X
+
+
+@dataclass
+class Obstacle:
+    """A static obstacle: shape ('box' size, 'cylinder' radius/length, 'sphere' radius) at X_WS."""
+
+    name: str
+    shape_type: str
+    dims: tuple  # box: (sx, sy, sz); cylinder: (radius, length); sphere: (radius,)
+    X_WS: np.ndarray
+
+    def shape(self):
+        from . import Shape
+        if self.shape_type == "box":
+            return Shape.box(*self.dims)
+        if self.shape_type == "cylinder":
+            return Shape.cylinder(*self.dims)
+        return Shape.sphere(*self.dims)
+
+    def top_z(self) -> float:
+        """Height of the top face [m] (for an upright shape)."""
+        half = {"box": lambda d: d[2] / 2, "cylinder": lambda d: d[1] / 2,
+                "sphere": lambda d: d[0]}[self.shape_type](self.dims)
+        return float(self.X_WS[2, 3] + half)
+
+    def to_dict(self) -> dict:
+        shape = {"type": self.shape_type}
+        if self.shape_type == "box":
+            shape["size"] = [float(v) for v in self.dims]
+        elif self.shape_type == "cylinder":
+            shape["radius"], shape["length"] = float(self.dims[0]), float(self.dims[1])
+        else:
+            shape["radius"] = float(self.dims[0])
+        R = self.X_WS[:3, :3]
+        rpy = [math.atan2(R[2, 1], R[2, 2]), -math.asin(max(-1.0, min(1.0, R[2, 0]))),
+               math.atan2(R[1, 0], R[0, 0])]
+        return {"name": self.name, "shape": shape,
+                "pose": {"xyz": [float(v) for v in self.X_WS[:3, 3]],
+                         "rpy": [round(v, 12) for v in rpy]}}
+
+
+@dataclass
+class Spot:
+    """Where an object stands: xy [m] on the top face of `surface`, `forward` horizontal."""
+
+    name: str
+    xy: tuple
+    surface: str
+    forward: tuple = (1.0, 0.0, 0.0)
+
+    def to_dict(self) -> dict:
+        return {"xy": [float(v) for v in self.xy], "surface": self.surface,
+                "forward": [float(v) for v in self.forward]}
+
+
+@dataclass
+class Scene:
+    name: str
+    obstacles: list[Obstacle]
+    pick_spots: dict[str, Spot]
+    place_spots: dict[str, Spot]
+    assignments: dict[str, tuple[str, str]] = field(default_factory=dict)
+    robot_start: tuple = (0.0, 0.0, 0.0) + DEFAULT_ARM_START
+    source: str = "<builtin>"
+
+    # -- construction ---------------------------------------------------------------------
+    @classmethod
+    def builtin(cls, name: str, height: float = 0.72) -> "Scene":
+        """The paper's scenes: "desk" (a desk of `height` m: 0.2, 0.72 or 1.31 in the paper)
+        and "shelf" (a gondola with layers at 0.2, 0.6, 0.93 and 1.31 m)."""
+        if name == "desk":
+            return _desk_scene(height)
+        if name == "shelf":
+            return _shelf_scene()
+        raise ValueError(f"unknown builtin scene {name!r} (desk, shelf)")
+
+    @classmethod
+    def load(cls, path: str | Path) -> "Scene":
+        """Load and check a scene file; errors name the file and field."""
+        path = Path(path)
+        top = Fields(load_yaml(path), str(path))
+        top.number("version", 1)
+        name = top.string("name", path.stem)
+        obstacles = []
+        raw = top.raw("objects", [])
+        if not isinstance(raw, list):
+            raise SchemaError(f"{path}.objects: expected a list")
+        seen = set()
+        for i, item in enumerate(raw):
+            f = Fields(item, f"{path}.objects[{i}]")
+            ob = _parse_obstacle(f)
+            if ob.name in seen:
+                raise SchemaError(f"{f.where}.name: duplicate obstacle name {ob.name!r}")
+            seen.add(ob.name)
+            obstacles.append(ob)
+        picks = _parse_spots(top, "pick_spots", seen)
+        places = _parse_spots(top, "place_spots", seen)
+        assignments = {}
+        if top.has("assignments"):
+            asg = top.mapping("assignments")
+            for obj, pair in asg.data.items():
+                if (not isinstance(pair, list) or len(pair) != 2 or pair[0] not in picks
+                        or pair[1] not in places):
+                    raise SchemaError(f"{asg.where}.{obj}: expected [pick_spot, place_spot] "
+                                      f"naming spots of this scene, got {pair!r}")
+                assignments[str(obj)] = (pair[0], pair[1])
+        start = tuple(DEFAULT_ARM_START)
+        base = (0.0, 0.0, 0.0)
+        if top.has("robot_start"):
+            rs = top.mapping("robot_start")
+            base = tuple(rs.vector("base", 3, [0.0, 0.0, 0.0]))
+            start = tuple(rs.vector("arm", 6, list(DEFAULT_ARM_START)))
+            rs.check_unknown()
+        top.check_unknown()
+        return cls(name, obstacles, picks, places, assignments, base + start, str(path))
+
+    def to_dict(self) -> dict:
+        return {"version": 1, "name": self.name,
+                "objects": [o.to_dict() for o in self.obstacles],
+                "pick_spots": {k: s.to_dict() for k, s in self.pick_spots.items()},
+                "place_spots": {k: s.to_dict() for k, s in self.place_spots.items()},
+                "assignments": {k: list(v) for k, v in self.assignments.items()},
+                "robot_start": {"base": list(self.robot_start[:3]),
+                                "arm": list(self.robot_start[3:])}}
+
+    def save(self, path: str | Path) -> None:
+        import yaml
+        Path(path).write_text(yaml.safe_dump(self.to_dict(), sort_keys=False))
+
+    # -- queries ----------------------------------------------------------------------------
+    def obstacle(self, name: str) -> Obstacle:
+        for o in self.obstacles:
+            if o.name == name:
+                return o
+        raise KeyError(f"scene {self.name!r} has no obstacle {name!r}")
+
+    def environment(self) -> list:
+        """The obstacles as (name, Shape, X_WS) for the C++ planner."""
+        return [(o.name, o.shape(), o.X_WS) for o in self.obstacles]
+
+    def spot(self, name: str, kind: str) -> Spot:
+        spots = self.pick_spots if kind == "pick" else self.place_spots
+        if name not in spots:
+            raise ValueError(f"scene {self.name!r} has no {kind} spot {name!r}; "
+                             f"{kind} spots: {', '.join(spots)}")
+        return spots[name]
+
+    def grasp_point(self, spot: Spot, obj, clearance: float = 0.0) -> np.ndarray:
+        """Grasp point [m] of object `obj` (an ObjectInfo) standing at `spot`: its bottom on the
+        surface's top face (plus `clearance`). In O, z points down, so the bottom is at
+        shape_center.z + height / 2 below the grasp point."""
+        surface_z = self.obstacle(spot.surface).top_z()
+        below = float(obj.shape_center[2]) + obj.height / 2.0
+        return np.array([spot.xy[0], spot.xy[1], surface_z + below + clearance])
+
+    def default_q(self, model) -> np.ndarray:
+        """The scene's start configuration for the robot's dofs (base x, y, yaw, arm)."""
+        q = np.zeros(model.robot_dof)
+        q[: min(9, model.robot_dof)] = self.robot_start[: min(9, model.robot_dof)]
+        return q
+
+
+def _parse_obstacle(f: Fields) -> Obstacle:
+    name = f.string("name")
+    shape = f.mapping("shape")
+    kind = shape.string("type", choices=("box", "cylinder", "sphere"))
+    if kind == "box":
+        dims = tuple(shape.vector("size", 3))
+        for i, d in enumerate(dims):
+            if not d > 0:
+                raise SchemaError(f"{shape.where}.size[{i}]: must be > 0, got {d}")
+    elif kind == "cylinder":
+        dims = (shape.number("radius", positive=True), shape.number("length", positive=True))
+    else:
+        dims = (shape.number("radius", positive=True),)
+    shape.check_unknown()
+    pose = f.mapping("pose", {"xyz": [0, 0, 0]})
+    X = pose_matrix(pose.vector("xyz", 3), pose.vector("rpy", 3, [0.0, 0.0, 0.0]))
+    pose.check_unknown()
+    f.check_unknown()
+    return Obstacle(name, kind, dims, X)
+
+
+def _parse_spots(top: Fields, key: str, obstacles: set) -> dict[str, Spot]:
+    out = {}
+    if not top.has(key):
+        return out
+    spots = top.mapping(key)
+    for name in spots.data:
+        f = spots.mapping(name)
+        xy = tuple(f.vector("xy", 2))
+        surface = f.string("surface")
+        if surface not in obstacles:
+            raise SchemaError(f"{f.where}.surface: {surface!r} is not an obstacle of this scene")
+        fwd = f.vector("forward", 3, [1.0, 0.0, 0.0])
+        if math.hypot(fwd[0], fwd[1]) < 1e-6:
+            raise SchemaError(f"{f.where}.forward: must have a horizontal component")
+        f.check_unknown()
+        out[str(name)] = Spot(str(name), xy, surface, tuple(fwd))
+    return out
+
+
+# -- builtin scenes ----------------------------------------------------------------------------
+def _floor() -> Obstacle:
+    return Obstacle("floor", "box", (12.0, 12.0, 0.02), pose_matrix([0, 0, -0.01]))
+
+
+def _floor_picks() -> dict[str, Spot]:
+    """Pick spots on the floor in front of the robot's start (x forward)."""
+    xs = [(0.95, 0.35), (0.95, -0.35), (1.05, 0.12), (1.05, -0.12)]
+    return {f"floor_{i + 1}": Spot(f"floor_{i + 1}", xy, "floor", (1.0, 0.0, 0.0))
+            for i, xy in enumerate(xs)}
+
+
+def _desk_scene(height: float) -> Scene:
+    if not (0.05 <= height <= 1.6):
+        raise ValueError(f"desk height {height} m is outside [0.05, 1.6]")
+    front, depth, width, board = 2.0, 0.6, 1.2, 0.03
+    obs = [_floor(),
+           Obstacle("desk_top", "box", (depth, width, board),
+                    pose_matrix([front + depth / 2, 0, height - board / 2])),
+           # a solid body under the top (legs and drawers): the base cannot drive under it
+           Obstacle("desk_body", "box", (depth - 0.1, width - 0.1, height - board),
+                    pose_matrix([front + depth / 2 + 0.05, 0, (height - board) / 2]))]
+    places = {"desk": Spot("desk", (front + 0.2, 0.0), "desk_top", (1.0, 0.0, 0.0))}
+    picks = _floor_picks()
+    scene = Scene(f"desk_{height:.2f}", obs, picks, places,
+                  {"E": ("floor_3", "desk")})
+    return scene
+
+
+def _shelf_scene() -> Scene:
+    front, depth, width = 2.0, 0.5, 1.0
+    board, wall, top = 0.02, 0.02, 1.75
+    cx = front + depth / 2
+    obs = [_floor(),
+           Obstacle("shelf_back", "box", (wall, width, top),
+                    pose_matrix([front + depth - wall / 2, 0, top / 2])),
+           Obstacle("shelf_left", "box", (depth, wall, top),
+                    pose_matrix([cx, width / 2 - wall / 2, top / 2])),
+           Obstacle("shelf_right", "box", (depth, wall, top),
+                    pose_matrix([cx, -width / 2 + wall / 2, top / 2])),
+           Obstacle("shelf_top", "box", (depth, width, board),
+                    pose_matrix([cx, 0, top - board / 2]))]
+    places = {}
+    for z in SHELF_LAYERS:
+        name = f"layer_{z:.2f}"
+        obs.append(Obstacle(name, "box", (depth, width - 2 * wall, board),
+                            pose_matrix([cx, 0, z - board / 2])))
+        places[name] = Spot(name, (front + 0.2, 0.0), name, (1.0, 0.0, 0.0))
+    # the plinth below the lowest layer
+    obs.append(Obstacle("shelf_plinth", "box", (depth, width - 2 * wall, SHELF_LAYERS[0] - board),
+                        pose_matrix([cx, 0, (SHELF_LAYERS[0] - board) / 2])))
+    picks = _floor_picks()
+    assignments = {"A": ("floor_1", "layer_0.20"), "B": ("floor_2", "layer_0.60"),
+                   "C": ("floor_3", "layer_0.93"), "D": ("floor_4", "layer_1.31")}
+    return Scene("shelf", obs, picks, places, assignments)
+
+
+def bundled_scene(name: str) -> Scene:
+    """A scene file shipped in data/scenes (e.g. 'shelf', 'desk_0.72')."""
+    return Scene.load(data_path(f"scenes/{name}.yaml"))
