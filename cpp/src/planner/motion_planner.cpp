@@ -274,7 +274,7 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
 
     // Stuck: no progress toward the goals for a while (blocked by a limit or an obstacle),
     // or the robot has stopped.
-    if (err < best_error - std::max(1e-4, 1e-3 * best_error)) {
+    if (!std::isfinite(best_error) || err < best_error - std::max(1e-4, 1e-3 * best_error)) {
       best_error = err;
       best_step = step;
     } else if (step - best_step > 4 * options_.stuck_steps) {

@@ -1,0 +1,63 @@
+"""The main job: replenish the bundled shelf with objects A to D picked from the floor.
+
+Free start and goal angles: the planner chooses how to hold each object. For each placement it
+prints the result, the angles it chose and the control-modality switch events; it writes the
+trajectories as JSON (JointTrajectory-shaped) under --out.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+from pathlib import Path
+
+HELP = "replenish the bundled shelf with objects A-D from the floor (the main job)"
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--scene", default="shelf",
+                   help="a bundled scene name (data/scenes/NAME.yaml) or a scene YAML path")
+    p.add_argument("--objects", default="A,B,C,D", help="comma-separated objects, in order")
+    p.add_argument("--solver", default="", help="QP backend (proxqp, ipopt; default: fastest)")
+    p.add_argument("--out", default="results/demo", help="output directory")
+
+
+def run(args: argparse.Namespace) -> int:
+    import pivotplan as pp
+    from pivotplan.planner import write_trajectories
+    from pivotplan.scene import bundled_scene
+
+    scene = (pp.Scene.load(args.scene) if args.scene.endswith((".yaml", ".yml"))
+             else bundled_scene(args.scene))
+    robot = pp.RobotModel.default()
+    options = pp.PlannerOptions()
+    options.solver = args.solver
+    planner = pp.Planner(robot, scene, options)
+    for name in args.objects.split(","):
+        if name in scene.assignments:
+            planner.put(name, scene.assignments[name][0])
+    print(f"pivotplan demo: scene {scene.name} ({scene.source}), robot {robot.source}, "
+          f"QP backend {planner.solver}")
+    plans = []
+    for name in args.objects.split(","):
+        plan = planner.plan_pick_and_place(name)
+        plans.append(plan)
+        state = "ok" if plan.success else f"FAILED ({plan.status}: {plan.reason})"
+        print(f"\n{name}: {plan.pick} -> {plan.place}: {state}")
+        if plan.success:
+            print(f"  angles chosen: start {math.degrees(plan.start_angle):+6.1f} deg, "
+                  f"goal {math.degrees(plan.goal_angle):+6.1f} deg")
+            print(f"  planning {plan.planning_time * 1e3:.1f} ms "
+                  f"(verification {plan.verification_time * 1e3:.1f} ms), "
+                  f"{plan.timings['steps']} steps, motion {plan.trajectory.t[-1]:.1f} s, "
+                  f"max verticality error {plan.max_verticality_error:.4f} rad, "
+                  f"min distance {plan.min_distance * 1e3:.1f} mm")
+            print("  phases: " + ", ".join(f"{p['name']} {p['t_start']:.1f}s"
+                                           for p in plan.phases))
+            print("  switch events: " + (", ".join(
+                f"{e.t:.2f}s {e.mode.name}" for e in plan.switch_events) or "none"))
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    write_trajectories(out / "trajectories.json", plans)
+    n_ok = sum(p.success for p in plans)
+    print(f"\n{n_ok}/{len(plans)} placements planned; trajectories: {out / 'trajectories.json'}")
+    return 0 if n_ok == len(plans) else 1

@@ -1,0 +1,116 @@
+"""The paper's planning experiments (tables II, III and V): a grid of start and goal pivot angles.
+
+``pivotplan experiment desk --height H``: object E from the floor onto a desk of height H.
+``pivotplan experiment shelf``: objects A to D from the floor onto the shelf layers.
+Each cell of the (alpha_s, alpha_g) grid over {-pi/2, -pi/4, 0, pi/4, pi/2, free} is the planning
+time in seconds, or '-' when no plan was found (the reason is in the JSON); angles the planner
+chose are shown in parentheses. Equal fixed angles are also planned with the pivot joint locked
+(the no-pivoting baseline), reported in the JSON.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+
+NAME = "desk/shelf"
+HELP = "planning grid over start/goal pivot angles (paper tables II, III, V)"
+
+ANGLES = [-math.pi / 2, -math.pi / 4, 0.0, math.pi / 4, math.pi / 2, None]
+
+
+def angle_label(a) -> str:
+    if a is None:
+        return "free"
+    return {-math.pi / 2: "-pi/2", -math.pi / 4: "-pi/4", 0.0: "0", math.pi / 4: "pi/4",
+            math.pi / 2: "pi/2"}.get(a, f"{a:.2f}")
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--height", type=float, default=0.72, help="desk height [m] (desk only)")
+    p.add_argument("--objects", default=None,
+                   help="comma-separated objects (default: E for desk, A,B,C,D for shelf)")
+    p.add_argument("--solver", default="", help="QP backend (proxqp, ipopt; default: fastest)")
+    p.add_argument("--out", default=None, help="output directory (default results/<name>)")
+    p.add_argument("--no-baseline", action="store_true", help="skip the locked-pivot baseline")
+
+
+def run_grid(scene_name: str, height: float, objects: list[str], solver: str = "",
+             baseline: bool = True) -> dict:
+    import pivotplan as pp
+
+    robot = pp.RobotModel.default()
+    scene = pp.Scene.builtin(scene_name, height=height) if scene_name == "desk" \
+        else pp.Scene.builtin("shelf")
+    options = pp.PlannerOptions()
+    options.solver = solver
+    out = {"scene": scene.name, "objects": {}, "angles": [angle_label(a) for a in ANGLES]}
+    for obj in objects:
+        planner = pp.Planner(robot, scene, options)
+        cells = []
+        for a_s in ANGLES:
+            row = []
+            for a_g in ANGLES:
+                plan = planner.plan_pick_and_place(obj, start_angle=a_s, goal_angle=a_g,
+                                                   commit=False)
+                cell = {"start": angle_label(a_s), "goal": angle_label(a_g),
+                        "success": plan.success, "status": plan.status, "reason": plan.reason,
+                        "planning_time_s": plan.planning_time,
+                        "start_angle": plan.start_angle if plan.success else None,
+                        "goal_angle": plan.goal_angle if plan.success else None,
+                        "max_verticality_error_rad": plan.max_verticality_error,
+                        "steps": plan.timings["steps"]}
+                if baseline and a_s is not None and a_s == a_g:
+                    base = planner.plan_pick_and_place(obj, start_angle=a_s, goal_angle=a_g,
+                                                       lock_pivot=True, commit=False)
+                    cell["no_pivoting"] = {"success": base.success, "reason": base.reason,
+                                           "planning_time_s": base.planning_time}
+                row.append(cell)
+            cells.append(row)
+        place = scene.assignments.get(obj, (None, next(iter(scene.place_spots))))[1]
+        out["objects"][obj] = {"place": place, "grid": cells}
+    return out
+
+
+def format_table(result: dict) -> str:
+    lines = []
+    labels = result["angles"]
+    for obj, data in result["objects"].items():
+        lines.append(f"{result['scene']}: object {obj} -> {data['place']}   "
+                     "(rows alpha_s, columns alpha_g; planning time [s], '-' no plan)")
+        lines.append(f"{'':>7s}" + "".join(f"{l:>15s}" for l in labels))
+        for label, row in zip(labels, data["grid"]):
+            cells = []
+            for c in row:
+                if not c["success"]:
+                    cells.append("-")
+                    continue
+                txt = f"{c['planning_time_s']:.3f}"
+                free = [f"{c[k]:+.2f}" for k, side in (("start_angle", "start"),
+                                                       ("goal_angle", "goal"))
+                        if c[side] == "free"]
+                if free:
+                    txt += " (" + ",".join(free) + ")"
+                cells.append(txt)
+            lines.append(f"{label:>7s}" + "".join(f"{c:>15s}" for c in cells))
+        n_ok = sum(c["success"] for row in data["grid"] for c in row)
+        lines.append(f"{n_ok}/{len(labels) ** 2} cells planned")
+        lines.append("")
+    return "\n".join(lines)
+
+
+def run(args: argparse.Namespace) -> int:
+    scene_name = args.experiment_name
+    objects = (args.objects.split(",") if args.objects
+               else (["E"] if scene_name == "desk" else ["A", "B", "C", "D"]))
+    result = run_grid(scene_name, args.height, objects, args.solver, not args.no_baseline)
+    tag = f"desk_{args.height:.2f}" if scene_name == "desk" else "shelf"
+    out_dir = Path(args.out or f"results/{tag}")
+    out_dir.mkdir(parents=True, exist_ok=True)
+    (out_dir / "grid.json").write_text(json.dumps(result, indent=1))
+    table = format_table(result)
+    (out_dir / "grid.txt").write_text(table)
+    print(table)
+    print(f"written: {out_dir / 'grid.json'}, {out_dir / 'grid.txt'}")
+    return 0
