@@ -1,0 +1,129 @@
+// The grasp controller: slipping avoidance (static limit-surface part plus the dynamic part
+// from the slip observer) and gripper pivoting, behind a small state machine (Costanzo, De
+// Maria, Natale, T-RO 2019; Costanzo, Stelter et al., RA-L 2020, sec. III-A).
+//
+// Real-time contract: step() and the mode commands never allocate and never throw; step()
+// returns a ControlOutput with a status (ruckig-style Result). A non-finite wrench or time step
+// holds the last safe force and reports a fault status.
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "pivotplan/control/contact_model.hpp"
+#include "pivotplan/control/limit_surface.hpp"
+#include "pivotplan/control/slip_observer.hpp"
+
+namespace pivotplan {
+
+/// States of the grasp state machine.
+enum class GraspMode : std::uint8_t {
+  Open,           ///< force command 0, the gripper opens
+  Grasping,       ///< closing at approach_force until contact, then a ramp to the target force
+  Holding,        ///< constant target force
+  SlipAvoidance,  ///< fn_SA (static limit-surface part, plus the dynamic part if enabled)
+  Pivoting,       ///< fn_GP (measured torque taken as zero, no dynamic part), entered by a ramp
+  Releasing,      ///< ramp down to zero, then Open
+};
+
+/// Result of one controller step.
+enum class ControlStatus : std::uint8_t {
+  Ok,               ///< nominal
+  Saturated,        ///< the wanted force exceeded max_force and was capped
+  NonFiniteInput,   ///< a wrench had a NaN / inf entry: last safe force held
+  InvalidTimeStep,  ///< dt not finite or <= 0: last safe force held
+};
+
+/// How the two fingers' minimum forces combine (the issue asks for the sum; the maximum is
+/// the physically sufficient value when both pads share the load and the grip force).
+enum class FingerCombination : std::uint8_t { Sum, Max };
+
+/// Controller parameters; validated by the SlipController constructor.
+struct SlipControllerParams {
+  double mu = 0.5;                     ///< friction coefficient pad/object [-], > 0
+  std::array<PadParams, 2> pads{};     ///< soft pad model per finger
+  FingerCombination combine = FingerCombination::Sum;  ///< per-finger minima -> grasp force
+  double safety_gain = 1.1;            ///< gain on the minimum force [-], >= 1
+  double min_force = 1.0;              ///< floor of fn_SA / fn_GP [N], > 0
+  double max_force = 80.0;             ///< gripper maximum [N], > min_force
+  double contact_force = 0.3;          ///< measured fn that counts as contact [N], > 0
+  double approach_force = 0.5;         ///< force command while closing [N], > 0
+  double ramp_rate = 20.0;             ///< ramp rate (grasp, pivot entry, release) [N/s], > 0
+  SlipObserverParams observer{};       ///< rotational slip model (dynamic part)
+  double kp = 5.0;                     ///< proportional gain on |omega| [N s / rad], >= 0
+  double ki = 50.0;                    ///< pseudo-integral gain [N / rad], >= 0
+  double leak_time = 1.0;              ///< leak time constant of the pseudo-integral [s], > 0
+  double dynamic_max = 20.0;           ///< saturation of the dynamic part [N], >= 0
+  double omega_deadband = 0.02;        ///< |omega| below this is ignored [rad/s], >= 0
+};
+
+/// Everything one step computes.
+struct ControlOutput {
+  double force = 0.0;          ///< grasp force command [N] (never NaN)
+  double fn_sa = 0.0;          ///< slipping-avoidance force (static + dynamic, bounded) [N]
+  double fn_gp = 0.0;          ///< gripper-pivoting force [N]
+  double fn_static = 0.0;      ///< static part before the floor / cap [N]
+  double fn_dynamic = 0.0;     ///< dynamic part [N]
+  double fn_measured = 0.0;    ///< mean measured normal force of the two fingers [N]
+  double slip_velocity = 0.0;  ///< observer's omega [rad/s] (0 while the dynamic part is off)
+  double slip_angle = 0.0;     ///< observer's theta [rad]
+  GraspMode mode = GraspMode::Open;         ///< mode after the step
+  ControlStatus status = ControlStatus::Ok;  ///< result of the step
+};
+
+/// The grasp controller. Construct once (allocates the limit-surface tables), then step at the
+/// sensor rate.
+class SlipController {
+ public:
+  /// Throws InputError naming the parameter (mu, pads[i].delta/gamma/k, safety_gain, ...).
+  explicit SlipController(const SlipControllerParams& params);
+
+  /// One control step with the two finger wrenches (in T, see contact_model.hpp) and the time
+  /// since the last step dt [s]. Never throws, never allocates.
+  ControlOutput step(const Wrench& wrench0, const Wrench& wrench1, double dt) noexcept;
+
+  /// Close until contact, then ramp to target_force [N]; accepted from Open / Holding /
+  /// Releasing (returns false otherwise or if target_force is not in [min_force, max_force]).
+  bool grasp(double target_force) noexcept;
+  /// Hold a constant force [N] (accepted while in contact).
+  bool hold(double force) noexcept;
+  /// Slipping avoidance; dynamic = true adds the observer-based part. Accepted while in contact.
+  bool startSlipAvoidance(bool dynamic) noexcept;
+  /// Gripper pivoting, entered with a ramp from the current command. Accepted while in contact.
+  bool startPivoting() noexcept;
+  /// Ramp the force down to zero, then Open. Always accepted.
+  bool release() noexcept;
+  /// Open immediately (force 0) and reset the observer. Always accepted.
+  void open() noexcept;
+
+  GraspMode mode() const noexcept { return mode_; }
+  bool dynamicEnabled() const noexcept { return dynamic_; }
+  const ControlOutput& last() const noexcept { return out_; }
+  const SlipControllerParams& params() const noexcept { return p_; }
+  const LimitSurface& limitSurface(int finger) const noexcept { return ls_[finger & 1]; }
+  const SlipObserver& observer() const noexcept { return observer_; }
+
+  /// Minimum normal force of one finger (no gain, floor or cap) for a finger wrench [N].
+  double fingerMinForce(int finger, const Wrench& w) const noexcept;
+
+ private:
+  bool inContact() const noexcept;
+
+  SlipControllerParams p_;
+  std::array<LimitSurface, 2> ls_;
+  SlipObserver observer_;
+  GraspMode mode_ = GraspMode::Open;
+  bool dynamic_ = false;
+  bool contact_ = false;
+  bool ramping_ = false;
+  double target_ = 0.0;
+  double integral_ = 0.0;
+  double last_force_ = 0.0;
+  ControlOutput out_{};
+};
+
+/// Name of a mode ("open", "grasping", ...), for logs.
+const char* toString(GraspMode m) noexcept;
+/// Name of a status ("ok", "saturated", ...).
+const char* toString(ControlStatus s) noexcept;
+
+}  // namespace pivotplan
