@@ -1,1 +1,58 @@
+// SlipController::step and the mode commands must not allocate: this binary replaces the global
+// operator new / delete with counting versions.
 #include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "pivotplan/control/slip_controller.hpp"
+
+namespace {
+std::atomic<long> g_allocs{0};
+}
+void* operator new(std::size_t n) {
+  ++g_allocs;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace pivotplan;
+
+TEST(ControlNoAlloc, CountingAllocatorWorks) {
+  const long before = g_allocs;
+  void* v = ::operator new(16);  // a direct call cannot be elided
+  ::operator delete(v);
+  EXPECT_EQ(g_allocs - before, 1);
+}
+
+TEST(ControlNoAlloc, StepAndModeCommandsDoNotAllocate) {
+  SlipControllerParams p;
+  p.mu = 0.7;
+  SlipController c(p);
+  Wrench w0, w1;
+  w0 << 4, 0.3, 2.0, 0.004, 0, 0;
+  w1 << -4, 0.3, 2.0, 0.003, 0, 0;
+  const long before = g_allocs;
+  c.grasp(6.0);
+  for (int i = 0; i < 1000; ++i) c.step(w0, w1, 0.002);
+  c.startSlipAvoidance(false);
+  for (int i = 0; i < 200; ++i) c.step(w0, w1, 0.002);
+  c.startSlipAvoidance(true);
+  for (int i = 0; i < 200; ++i) c.step(w0, w1, 0.002);
+  Wrench bad = w0;
+  bad[2] = std::nan("");
+  c.step(bad, w1, 0.002);
+  c.startPivoting();
+  for (int i = 0; i < 200; ++i) c.step(w0, w1, 0.002);
+  c.hold(5.0);
+  c.release();
+  for (int i = 0; i < 500; ++i) c.step(w0, w1, 0.002);
+  c.open();
+  EXPECT_EQ(g_allocs - before, 0);
+}

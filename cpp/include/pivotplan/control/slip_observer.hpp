@@ -27,7 +27,7 @@ struct SlipObserverParams {
   double sigma2 = 0.002;         ///< viscous friction [N m s / rad], >= 0
   double abs_eps = 1e-3;         ///< smoothing of |omega| [rad/s], > 0
   double q_theta = 1e-6;         ///< process noise density of theta [rad^2 / s]
-  double q_omega = 1.0;          ///< process noise density of omega [rad^2 / s^3]
+  double q_omega = 0.03;         ///< process noise density of omega [rad^2 / s^3]
   double q_z = 1e-6;             ///< process noise density of z [rad^2 / s]
   double r_tau = 1e-6;           ///< measurement noise variance of y [N^2 m^2], > 0
   double p0 = 1e-4;              ///< initial covariance (each state) [SI^2]
