@@ -9,6 +9,7 @@
 
 #include "pivotplan/model/kinematics.hpp"
 #include "pivotplan/model/robot_model.hpp"
+#include "pivotplan/common/error.hpp"
 
 namespace pivotplan::bindings {
 void bind_common(pybind11::module_& m);

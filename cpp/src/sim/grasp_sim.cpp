@@ -1,0 +1,232 @@
+// Object-in-fingers simulation; model in grasp_sim.hpp.
+#include "pivotplan/sim/grasp_sim.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <string>
+
+#include <Eigen/Eigenvalues>
+
+#include "pivotplan/common/error.hpp"
+
+namespace pivotplan {
+
+namespace {
+inline double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a[0] * b[1] - a[1] * b[0];
+}
+inline Eigen::Vector2d rot(double th, const Eigen::Vector2d& v) {
+  const double c = std::cos(th), s = std::sin(th);
+  return {c * v[0] - s * v[1], s * v[0] + c * v[1]};
+}
+}  // namespace
+
+GraspSim::GraspSim(const GraspSimParams& p, const GraspObject& o, const GripperModelParams& g,
+                   const TactileSensorParams& s)
+    : p_(p), obj_(o), gp_(g), sp_(s), ls_(p.pad.k) {
+  auto req = [](bool ok, const std::string& f, double v) {
+    if (!ok) throw InputError(f + ": out of range, got " + std::to_string(v));
+  };
+  req(o.mass > 0 && std::isfinite(o.mass), "GraspObject.mass (must be > 0)", o.mass);
+  req(o.inertia >= 0 && std::isfinite(o.inertia), "GraspObject.inertia (must be >= 0)", o.inertia);
+  req(o.width > 0 && std::isfinite(o.width), "GraspObject.width (must be > 0)", o.width);
+  if (!o.cog.allFinite()) throw InputError("GraspObject.cog: not finite");
+  req(p.mu > 0 && std::isfinite(p.mu), "GraspSimParams.mu (must be > 0)", p.mu);
+  validatePad(p.pad, "GraspSimParams.pad");
+  req(p.dt > 0 && p.dt <= 0.01, "GraspSimParams.dt (must be in (0, 0.01])", p.dt);
+  req(p.viscous_torsion >= 0, "GraspSimParams.viscous_torsion (must be >= 0)", p.viscous_torsion);
+  req(p.drop_distance > 0, "GraspSimParams.drop_distance (must be > 0)", p.drop_distance);
+  if (!p.gravity_W.allFinite()) throw InputError("GraspSimParams.gravity_W: not finite");
+  validateGripper(g);
+  validateSensor(s);
+}
+
+Eigen::Vector3d GraspSim::resolveFriction(const Eigen::Vector3d& ls, const Eigen::Matrix3d& A,
+                                          double fn) const noexcept {
+  if (!(fn > 0)) return Eigen::Vector3d::Zero();
+  const double Rf = 2.0 * p_.mu * fn;
+  const double Rt = 2.0 * ls_.maxTorque(fn, p_.mu, p_.pad.delta, p_.pad.gamma);
+  const Eigen::Vector2d fs = ls.head<2>();
+  const double ts = ls[2];
+  // Stick if the wrench that stops the relative motion lies in the friction set.
+  if (std::fabs(ts) <= Rt && fs.norm() <= Rf * ls_.forceAt(std::fabs(ts) / Rt))
+    return ls;
+  // Otherwise minimise E(l) = (l - ls)^T A (l - ls) over the set: for fixed torque t the force
+  // lies in a disc of radius r(t) (a trust-region problem in 2D), and the partial minimum is
+  // convex in t, so a golden-section search over t in [-Rt, Rt] finds the optimum.
+  const Eigen::Matrix2d Aff = A.topLeftCorner<2, 2>();
+  const Eigen::Vector2d aft = A.topRightCorner<2, 1>();
+  const double att = A(2, 2);
+  const Eigen::Matrix2d Affi = Aff.inverse();
+  // Aff = V diag(l) V^T: for the trust-region step f(nu) = (Aff + nu I)^-1 Aff f0 the norm is
+  // |f(nu)|^2 = sum_i (l_i c_i / (l_i + nu))^2 with c = V^T f0 (a scalar secular equation).
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(Aff);
+  const Eigen::Vector2d lam = eig.eigenvalues();
+  const Eigen::Matrix2d V = eig.eigenvectors();
+  auto bestForce = [&](double t, Eigen::Vector2d& f) {
+    const double r = Rf * ls_.forceAt(std::fabs(t) / Rt);
+    const Eigen::Vector2d f0 = fs - Affi * aft * (t - ts);
+    const double n0 = f0.norm();
+    if (n0 <= r) {
+      f = f0;
+    } else if (r <= 0) {
+      f.setZero();
+    } else {
+      const Eigen::Vector2d cc = V.transpose() * f0;
+      double lo = 0.0, hi = lam[1] * n0 / r + 1e-12;
+      for (int it = 0; it < 50 && hi - lo > 1e-10 * hi; ++it) {
+        const double nu = 0.5 * (lo + hi);
+        const double a0 = lam[0] * cc[0] / (lam[0] + nu), a1 = lam[1] * cc[1] / (lam[1] + nu);
+        if (a0 * a0 + a1 * a1 > r * r) lo = nu;
+        else hi = nu;
+      }
+      const Eigen::Vector2d fc(lam[0] * cc[0] / (lam[0] + hi), lam[1] * cc[1] / (lam[1] + hi));
+      f = V * fc;
+    }
+    const Eigen::Vector2d df = f - fs;
+    const double dtq = t - ts;
+    return df.dot(Aff * df) + 2.0 * dtq * df.dot(aft) + att * dtq * dtq;
+  };
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double a = -Rt, b = Rt;
+  Eigen::Vector2d f1, f2;
+  double x1 = b - g * (b - a), x2 = a + g * (b - a);
+  double e1 = bestForce(x1, f1), e2 = bestForce(x2, f2);
+  for (int it = 0; it < 45 && b - a > 1e-10 * (Rt + 1e-12); ++it) {
+    if (e1 < e2) {
+      b = x2; x2 = x1; e2 = e1; x1 = b - g * (b - a); e1 = bestForce(x1, f1);
+    } else {
+      a = x1; x1 = x2; e1 = e2; x2 = a + g * (b - a); e2 = bestForce(x2, f2);
+    }
+  }
+  const double t = 0.5 * (a + b);
+  Eigen::Vector2d f;
+  bestForce(t, f);
+  return {f[0], f[1], t};
+}
+
+GraspSimLog GraspSim::run(SlipController& ctrl, const ToolMotion& motion,
+                          const std::vector<ModeEvent>& events_in, double duration,
+                          const GraspSimInit& init) {
+  if (!(duration > 0) || !std::isfinite(duration))
+    throw InputError("GraspSim.run: duration must be > 0, got " + std::to_string(duration));
+  std::vector<ModeEvent> events = events_in;
+  std::stable_sort(events.begin(), events.end(),
+                   [](const ModeEvent& x, const ModeEvent& y) { return x.t < y.t; });
+  GripperModel grip(gp_);
+  TactileSensorModel sensor(sp_);
+  const double w = obj_.width;
+  if (init.force > 0) grip.reset(w - init.force / gp_.stiffness, w);
+  else grip.reset(init.gap > 0 ? init.gap : w, w);
+
+  const double m = obj_.mass, Ic = obj_.inertia;
+  const Eigen::Vector2d c(obj_.cog[1], obj_.cog[2]);
+  const double t0 = motion.startTime();
+  const int sub = std::max(1, static_cast<int>(std::lround(1.0 / (sp_.rate * p_.dt))));
+  const double h = 1.0 / (sp_.rate * sub);  // internal step so that `sub` steps make a tick
+  const double dt_ctrl = 1.0 / sp_.rate;
+  const int n_ticks = static_cast<int>(std::ceil(duration * sp_.rate));
+  const int n_delay = static_cast<int>(std::lround(gp_.delay * sp_.rate));
+  std::deque<std::pair<double, bool>> cmd_queue(n_delay, {init.force, false});
+
+  Eigen::Vector3d q(0.0, 0.0, init.theta), qd = Eigen::Vector3d::Zero();
+  Eigen::Vector3d lambda = Eigen::Vector3d::Zero();  // friction on the object, last step
+  const Eigen::Matrix3d R_WT0 = motion.sample(t0).X_WT.linear();
+  GraspSimLog log;
+  log.t.reserve(n_ticks);
+  size_t ev = 0;
+  double force_cmd = 0.0;
+  bool open_cmd = false;
+  ControlOutput out = ctrl.last();
+
+  for (int k = 0; k < n_ticks; ++k) {
+    const double t = t0 + k * dt_ctrl;
+    const double fn = grip.normalForce();
+    // --- sensors: the pads feel the negative of the friction on the object, half each
+    Wrench tw0, tw1;
+    if (log.dropped) lambda.setZero();
+    tw0 << -fn, -0.5 * lambda[0], -0.5 * lambda[1], -0.5 * lambda[2], 0, 0;
+    tw1 << fn, -0.5 * lambda[0], -0.5 * lambda[1], -0.5 * lambda[2], 0, 0;
+    const Wrench mw0 = sensor.measure(tw0), mw1 = sensor.measure(tw1);
+    // --- commands due now, then the controller
+    while (ev < events.size() && events[ev].t <= t + 1e-12) {
+      const ModeEvent& e = events[ev++];
+      switch (e.command) {
+        case ModeEvent::Command::Grasp: ctrl.grasp(e.value); break;
+        case ModeEvent::Command::Hold: ctrl.hold(e.value); break;
+        case ModeEvent::Command::SlipAvoidance: ctrl.startSlipAvoidance(false); break;
+        case ModeEvent::Command::SlipAvoidanceDynamic: ctrl.startSlipAvoidance(true); break;
+        case ModeEvent::Command::Pivot: ctrl.startPivoting(); break;
+        case ModeEvent::Command::Release: ctrl.release(); break;
+        case ModeEvent::Command::Open: ctrl.open(); break;
+      }
+    }
+    out = ctrl.step(mw0, mw1, dt_ctrl);
+    cmd_queue.emplace_back(out.force, out.mode == GraspMode::Open);
+    force_cmd = cmd_queue.front().first;
+    open_cmd = cmd_queue.front().second;
+    cmd_queue.pop_front();
+
+    // --- log (state at the tick)
+    const ToolMotionSample ms = motion.sample(t);
+    const Eigen::Matrix3d R = ms.X_WT.linear();
+    const Eigen::Vector3d gT = R.transpose() * p_.gravity_W;
+    const Eigen::Vector2d rc = rot(q[2], c);
+    const Eigen::Vector2d g2(gT[1], gT[2]);
+    const Eigen::Matrix3d dR = R_WT0.transpose() * R;
+    log.t.push_back(t);
+    log.theta.push_back(q[2]);
+    log.theta_vertical.push_back(g2.norm() > 1e-9 && rc.norm() > 1e-12
+                                     ? std::atan2(cross2(g2, rc), g2.dot(rc))
+                                     : 0.0);
+    log.omega.push_back(qd[2]);
+    log.slip.push_back(q.head<2>().norm());
+    log.fn.push_back(fn);
+    log.fn_measured.push_back(out.fn_measured);
+    log.fn_sa.push_back(out.fn_sa);
+    log.fn_gp.push_back(out.fn_gp);
+    log.force_cmd.push_back(out.force);
+    log.omega_est.push_back(out.slip_velocity);
+    log.tool_angle.push_back(std::atan2(dR(2, 1), dR(1, 1)));
+    log.mode.push_back(static_cast<int>(out.mode));
+    log.wrench0.push_back(mw0);
+    log.wrench1.push_back(mw1);
+
+    // --- physics between ticks
+    for (int j = 0; j < sub; ++j) {
+      const double ts = t + j * h;
+      grip.step(force_cmd, open_cmd, h);
+      if (log.dropped) continue;
+      const ToolMotionSample s = motion.sample(ts);
+      const Eigen::Matrix3d RT = s.X_WT.linear().transpose();
+      const Eigen::Vector3d g_T = RT * p_.gravity_W, a_T = RT * s.a_WT, w_T = RT * s.w_WT,
+                            dw_T = RT * s.dw_WT;
+      const Eigen::Vector2d Rc = rot(q[2], c), dRc(-Rc[1], Rc[0]);
+      const Eigen::Vector3d p(obj_.cog[0], q[0] + Rc[0], q[1] + Rc[1]);
+      const Eigen::Vector3d v_rel(0.0, qd[0] + qd[2] * dRc[0], qd[1] + qd[2] * dRc[1]);
+      // load at the CoG in T: gravity and the inertial forces of the moving frame
+      const Eigen::Vector3d F = m * (g_T - a_T - dw_T.cross(p) - w_T.cross(w_T.cross(p)) -
+                                     2.0 * w_T.cross(v_rel));
+      const Eigen::Vector2d F2(F[1], F[2]);
+      Eigen::Vector3d Q(F2[0] + m * qd[2] * qd[2] * Rc[0], F2[1] + m * qd[2] * qd[2] * Rc[1],
+                        cross2(Rc, F2) - Ic * dw_T[0]);
+      const double fnow = grip.normalForce();
+      if (fnow > 0) Q[2] -= p_.viscous_torsion * qd[2];
+      Eigen::Matrix3d M;
+      M << m, 0, m * dRc[0], 0, m, m * dRc[1], m * dRc[0], m * dRc[1], m * c.squaredNorm() + Ic;
+      const Eigen::Matrix3d A = M.inverse();
+      const Eigen::Vector3d vstar = qd + h * (A * Q);
+      lambda = resolveFriction(-(M * vstar) / h, A, fnow);
+      qd = vstar + h * (A * lambda);
+      q += h * qd;
+      if (q.head<2>().norm() > p_.drop_distance) {
+        log.dropped = true;
+        log.drop_time = ts;
+      }
+    }
+  }
+  return log;
+}
+
+}  // namespace pivotplan
