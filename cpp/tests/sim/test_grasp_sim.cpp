@@ -1,0 +1,224 @@
+// Grasp simulator: a frictionless-torsion pendulum against its closed-form period and energy,
+// the friction resolution against a brute-force minimisation, slipping avoidance through
+// scripted motions, pivoting through 90 degrees, bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "pivotplan/common/error.hpp"
+#include "pivotplan/sim/grasp_sim.hpp"
+
+using namespace pivotplan;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+Eigen::Isometry3d topGrasp() {  // z_T pointing down: a hanging object has its CoG at +z_O
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::AngleAxisd(kPi, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  X.translation() = Eigen::Vector3d(0.5, 0.0, 1.0);
+  return X;
+}
+// Minimum-jerk motion: rotation by `angle` about the tool axis `axis_T` or translation by
+// `dist` along it, between t_pre and t_pre + T; analytic accelerations.
+ToolMotion scripted(const Eigen::Vector3d& axis_T, double angle, double dist, double T,
+                    double t_pre, double t_post) {
+  std::vector<ToolMotionSample> s;
+  const Eigen::Isometry3d X0 = topGrasp();
+  const Eigen::Vector3d axW = X0.linear() * axis_T;
+  const int n = 600;
+  const double tend = t_pre + T + t_post;
+  for (int i = 0; i < n; ++i) {
+    const double t = tend * i / (n - 1);
+    const double u = std::clamp((t - t_pre) / T, 0.0, 1.0);
+    const double p = 10 * std::pow(u, 3) - 15 * std::pow(u, 4) + 6 * std::pow(u, 5);
+    const double in = u > 0 && u < 1;
+    const double dp = in * (30 * u * u - 60 * u * u * u + 30 * std::pow(u, 4)) / T;
+    const double ddp = in * (60 * u - 180 * u * u + 120 * u * u * u) / (T * T);
+    ToolMotionSample m;
+    m.t = t;
+    m.X_WT = X0;
+    m.X_WT.linear() = Eigen::AngleAxisd(angle * p, axW).toRotationMatrix() * X0.linear();
+    m.X_WT.translation() = X0.translation() + axW * dist * p;
+    m.w_WT = axW * angle * dp;
+    m.dw_WT = axW * angle * ddp;
+    m.a_WT = axW * dist * ddp;
+    s.push_back(m);
+  }
+  return ToolMotion(s);
+}
+SlipControllerParams ctrlParams(double mu, const GraspObject& o) {
+  SlipControllerParams p;
+  p.mu = mu;
+  p.observer.cog = Eigen::Vector2d(o.cog[1], o.cog[2]);
+  p.observer.inertia = o.inertia + o.mass * o.cog.tail<2>().squaredNorm();
+  return p;
+}
+}  // namespace
+
+TEST(GraspSim, FreePendulumPeriodAndEnergyWhenFrictionTorqueIsZero) {
+  GraspSimParams sp;
+  sp.mu = 1.0;
+  sp.pad.delta = 1e-9;  // no torsional friction
+  sp.viscous_torsion = 0.0;
+  sp.dt = 2.5e-4;
+  GraspObject o;
+  o.mass = 0.4;
+  o.cog = Eigen::Vector3d(0, 0, 0.06);
+  o.inertia = 6e-4;
+  TactileSensorParams sens;
+  sens.force_noise = sens.torque_noise = 0.0;
+  GraspSim sim(sp, o, GripperModelParams{}, sens);
+  SlipControllerParams cp = ctrlParams(1.0, o);
+  SlipController ctrl(cp);
+  const double th0 = 0.2;
+  const GraspSimLog L = sim.run(ctrl, ToolMotion::stationary(topGrasp()),
+                                {{0.0, ModeEvent::Command::Grasp, 20.0}}, 4.0, {th0, 20.0, 0.0});
+  ASSERT_FALSE(L.dropped);
+  // period from upward zero crossings of theta (linear interpolation)
+  std::vector<double> cross;
+  for (size_t i = 1; i < L.t.size(); ++i)
+    if (L.theta[i - 1] < 0 && L.theta[i] >= 0)
+      cross.push_back(L.t[i - 1] + (L.t[i] - L.t[i - 1]) * (-L.theta[i - 1]) / (L.theta[i] - L.theta[i - 1]));
+  ASSERT_GE(cross.size(), 4u);
+  const double T = (cross.back() - cross.front()) / (cross.size() - 1);
+  const double l = 0.06, J = o.inertia + o.mass * l * l;
+  const double T0 = 2 * kPi * std::sqrt(J / (o.mass * 9.81 * l)) * (1 + th0 * th0 / 16);  // finite amplitude
+  EXPECT_NEAR(T, T0, 0.005 * T0);
+  // energy: the amplitude stays (semi-implicit Euler is symplectic)
+  double amp_late = 0;
+  for (size_t i = L.t.size() * 3 / 4; i < L.t.size(); ++i) amp_late = std::max(amp_late, std::fabs(L.theta[i]));
+  EXPECT_NEAR(amp_late, th0, 0.02 * th0);
+  // the grasp point did not move
+  EXPECT_LT(L.slip.back(), 1e-6);
+}
+
+TEST(GraspSim, FrictionResolutionIsTheClosestWrenchOfTheSet) {
+  GraspSimParams sp;
+  sp.mu = 0.8;
+  GraspObject o;
+  GraspSim sim(sp, o, GripperModelParams{}, TactileSensorParams{});
+  const LimitSurface ls(sp.pad.k);
+  const double fn = 5.0;
+  const double Rf = 2 * sp.mu * fn, Rt = 2 * ls.maxTorque(fn, sp.mu, sp.pad.delta, sp.pad.gamma);
+  Eigen::Matrix3d M;
+  M << 0.5, 0, -0.02, 0, 0.5, 0.01, -0.02, 0.01, 0.003;
+  const Eigen::Matrix3d A = M.inverse();
+  // inside: returned unchanged (stick)
+  const Eigen::Vector3d in(0.3 * Rf, 0.1 * Rf, 0.2 * Rt);
+  EXPECT_TRUE(sim.resolveFriction(in, A, fn).isApprox(in));
+  std::mt19937 rng(4);
+  std::uniform_real_distribution<double> U(-1, 1);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::Vector3d ls_(2 * Rf * U(rng), 2 * Rf * U(rng), 2 * Rt * U(rng));
+    const Eigen::Vector3d got = sim.resolveFriction(ls_, A, fn);
+    auto E = [&](const Eigen::Vector3d& l) { return (l - ls_).dot(A * (l - ls_)); };
+    // brute force over the boundary: force direction phi, COR parameter u, torque sign
+    double best = 1e300;
+    for (int i = 0; i < 720; ++i)
+      for (int j = 0; j <= 400; ++j)
+        for (int sgn : {-1, 1}) {
+          const double phi = 2 * kPi * i / 720, u = j / 400.0;
+          const LsPoint p = ls.at(u >= 1 ? INFINITY : std::tan(0.5 * kPi * u));
+          const Eigen::Vector3d l(Rf * p.ft * std::cos(phi), Rf * p.ft * std::sin(phi), sgn * Rt * p.tau);
+          best = std::min(best, E(l));
+        }
+    if (E(ls_) > 0 && !ls.contains(std::hypot(ls_[0], ls_[1]) / Rf, ls_[2] / Rt)) {
+      EXPECT_LE(E(got), best * (1 + 1e-3) + 1e-12) << trial;
+      EXPECT_GE(E(got), best * (1 - 2e-2)) << trial;  // the grid is a close upper bound
+    }
+  }
+}
+
+TEST(GraspSim, SlipAvoidanceHoldsTheObjectThroughFastMotions) {
+  GraspSimParams sp;
+  sp.mu = 0.72;
+  GraspObject o;  // object D-like
+  o.mass = 0.42;
+  o.cog = Eigen::Vector3d(0, 0, 0.03);
+  o.inertia = 6e-4;
+  o.width = 0.074;
+  GraspSim sim(sp, o, GripperModelParams{}, TactileSensorParams{});
+  const Eigen::Vector3d axes[] = {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()};
+  for (int a = 0; a < 3; ++a)
+    for (bool rotate : {false, true}) {
+      if (rotate && a == 0) continue;  // rotation about the pivot axis is the pivoting case
+      SlipController ctrl(ctrlParams(0.72, o));
+      const ToolMotion mo = scripted(axes[a], rotate ? 0.8 : 0.0, rotate ? 0.0 : 0.25, 1.0, 0.6, 0.6);
+      const GraspSimLog L = sim.run(ctrl, mo,
+                                    {{0.0, ModeEvent::Command::Grasp, 4.0},
+                                     {0.4, ModeEvent::Command::SlipAvoidance, 0}},
+                                    2.2, {0.0, 4.0, 0.0});
+      EXPECT_FALSE(L.dropped) << a << rotate;
+      double worst = 0;
+      for (double th : L.theta) worst = std::max(worst, std::fabs(th));
+      EXPECT_LT(worst, 0.05) << "axis " << a << (rotate ? " rotation" : " translation");
+    }
+}
+
+TEST(GraspSim, PivotingKeepsTheObjectVerticalWhileTheGripperTurns90Degrees) {
+  // A long object (CoG 0.3 m below the grasp point, pads at the low end of the identified
+  // delta / gamma): the friction-limited equilibrium
+  // deviation, sin(d) = 2 tau_max(fn) tau_n(ft_n) / (m g l) with fn = 1.1 * 2 * (m g / 2) / mu,
+  // is below 0.05 rad.
+  GraspSimParams sp;
+  sp.mu = 0.9;
+  sp.pad = {0.0044, 0.26, 4.0};
+  GraspObject o;
+  o.mass = 0.3;
+  o.cog = Eigen::Vector3d(0, 0, 0.3);
+  o.inertia = 0.3 * 0.6 * 0.6 / 12;
+  GraspSim sim(sp, o, GripperModelParams{}, TactileSensorParams{});
+  SlipControllerParams cp = ctrlParams(0.9, o);
+  cp.pads = {sp.pad, sp.pad};
+  SlipController ctrl(cp);
+  const LimitSurface& ls = ctrl.limitSurface(0);
+  const double W = o.mass * 9.81, fn = 1.1 * W / 0.9;
+  const double dev = std::asin(2 * ls.maxTorque(fn, 0.9, sp.pad.delta, sp.pad.gamma) *
+                               ls.torqueAt(0.5 * W / (0.9 * fn)) / (W * 0.3));
+  ASSERT_LT(dev, 0.05);
+  const ToolMotion mo = scripted(Eigen::Vector3d::UnitX(), kPi / 2, 0.0, 3.0, 1.0, 1.0);
+  const GraspSimLog L = sim.run(ctrl, mo,
+                                {{0.0, ModeEvent::Command::Grasp, 5.0},
+                                 {0.5, ModeEvent::Command::SlipAvoidance, 0},
+                                 {0.9, ModeEvent::Command::Pivot, 0},
+                                 {4.2, ModeEvent::Command::SlipAvoidance, 0}},
+                                5.0, {0.0, 5.0, 0.0});
+  ASSERT_FALSE(L.dropped);
+  double worst = 0;
+  for (size_t i = 0; i < L.t.size(); ++i) worst = std::max(worst, std::fabs(L.theta_vertical[i]));
+  EXPECT_LT(worst, 0.05) << "closed-form equilibrium deviation " << dev;
+  EXPECT_NEAR(L.tool_angle.back(), kPi / 2, 1e-6);
+  EXPECT_NEAR(L.theta.back(), -kPi / 2, 0.05);  // the fingers turned, the object did not
+}
+
+TEST(GraspSim, BadInputIsNamed) {
+  auto expectNamed = [](GraspSimParams sp, GraspObject o, const std::string& name) {
+    try {
+      GraspSim s(sp, o, GripperModelParams{}, TactileSensorParams{});
+      ADD_FAILURE() << name;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  };
+  GraspObject o;
+  GraspSimParams sp;
+  o.mass = -1;
+  expectNamed(sp, o, "mass");
+  o = GraspObject{};
+  o.inertia = -1;
+  expectNamed(sp, o, "inertia");
+  o = GraspObject{};
+  sp.mu = 0;
+  expectNamed(sp, o, "mu");
+  sp = GraspSimParams{};
+  sp.pad.gamma = 1.5;
+  expectNamed(sp, o, "pad.gamma");
+  sp = GraspSimParams{};
+  sp.pad.delta = -0.001;
+  expectNamed(sp, o, "pad.delta");
+  GripperModelParams g;
+  g.stiffness = 0;
+  EXPECT_THROW(GraspSim(GraspSimParams{}, GraspObject{}, g, TactileSensorParams{}), InputError);
+}
