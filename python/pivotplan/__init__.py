@@ -9,6 +9,7 @@ from importlib import metadata as _metadata
 
 from . import _core
 from ._core import CollisionGeometry, InputError, RobotModel, Shape, ShapeType
+from ._core import GraspSim, LimitSurface, SlipController, SlipControllerParams, ToolMotion
 from ._data import data_path
 
 try:
@@ -26,6 +27,11 @@ RobotModel.default = staticmethod(_default_robot)
 
 __all__ = [
     "CollisionGeometry",
+    "GraspSim",
+    "LimitSurface",
+    "SlipController",
+    "SlipControllerParams",
+    "ToolMotion",
     "InputError",
     "RobotModel",
     "Shape",

@@ -1,0 +1,39 @@
+"""Benchmark of the grasp controller and simulator: runs the C++ bench_control executable from a
+build directory (argument or PIVOTPLAN_BUILD_DIR, default build/dev) and adds a Python-level
+timing of GraspSim.run. Prints JSON. Not a test."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+
+def main() -> int:
+    build = Path(sys.argv[1] if len(sys.argv) > 1 else os.environ.get("PIVOTPLAN_BUILD_DIR", "build/dev"))
+    exe = next((p for p in [build / "cpp" / "bench_control", build / "bench_control"] if p.exists()), None)
+    out: dict = {}
+    if exe is None:
+        out["cpp"] = f"bench_control not found under {build}"
+    else:
+        out["cpp"] = json.loads(subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout)
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "python"))
+    import math
+    from pivotplan.grasping import GripperConfig, scripted_motion
+    from pivotplan.knowledge import KnowledgeBase
+    obj, cfg = KnowledgeBase.default()["B"], GripperConfig.default()
+    motion = scripted_motion([1, 0, 0], math.pi / 2, 0.0, 3.0, 1.0, 2.0)
+    sim, ctrl = cfg.make_sim(obj), cfg.make_controller(obj)
+    t0 = time.perf_counter()
+    sim.run(ctrl, motion, [(0.0, "grasp", 5.0), (0.5, "slip_avoidance", 0), (0.9, "pivot", 0),
+                           (4.2, "slip_avoidance", 0)], 6.0, 0.0, 5.0)
+    wall = time.perf_counter() - t0
+    out["python_sim_pivot_6s"] = {"wall_s": wall, "realtime_factor": 6.0 / wall}
+    print(json.dumps(out, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

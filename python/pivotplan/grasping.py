@@ -1,0 +1,186 @@
+"""Grasp control and simulation helpers: the gripper/pad configuration (data/gripper.yaml),
+controllers and simulators for knowledge-base objects, scripted tool motions, plots."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import _core
+from ._data import data_path
+from ._yaml import Fields, SchemaError, load_yaml
+
+
+@dataclass(frozen=True)
+class GripperConfig:
+    """Parsed gripper.yaml: pads (list of 2 dicts delta/gamma/k), controller, gripper and sensor
+    sections (dicts of floats, SI units)."""
+
+    pads: tuple
+    controller: dict
+    gripper: dict
+    sensor: dict
+    source: str = "<memory>"
+
+    @classmethod
+    def default(cls) -> "GripperConfig":
+        return cls.load(data_path("gripper.yaml"))
+
+    @classmethod
+    def load(cls, path) -> "GripperConfig":
+        path = Path(path)
+        top = Fields(load_yaml(path), str(path))
+        top.number("version", 1)
+        pads_raw = top.raw("pads")
+        if not isinstance(pads_raw, list) or len(pads_raw) != 2:
+            raise SchemaError(f"{path}.pads: expected a list of 2 pads")
+        pads = []
+        for i, p in enumerate(pads_raw):
+            f = Fields(p, f"{path}.pads[{i}]")
+            delta = f.number("delta", positive=True)
+            gamma = f.number("gamma")
+            if not 0 < gamma < 1:
+                raise SchemaError(f"{f.where}.gamma: must be in (0, 1), got {gamma}")
+            k = f.number("k", positive=True)
+            f.check_unknown()
+            pads.append({"delta": delta, "gamma": gamma, "k": k})
+        sections = {}
+        for name, keys in _SECTIONS.items():
+            f = top.mapping(name)
+            sections[name] = {k: f.number(k, nonnegative=True) for k in keys}
+            for k in _POSITIVE.get(name, ()):
+                if not sections[name][k] > 0:
+                    raise SchemaError(f"{f.where}.{k}: must be > 0, got {sections[name][k]}")
+            f.check_unknown()
+        top.check_unknown()
+        return cls(tuple(pads), sections["controller"], sections["gripper"], sections["sensor"],
+                   str(path))
+
+    # --- builders -------------------------------------------------------------------------
+    def controller_params(self, obj, mu: float | None = None, combine: str = "Sum"):
+        """SlipControllerParams for a knowledge-base object (mu from the object unless given)."""
+        c = self.controller
+        p = _core.SlipControllerParams()
+        p.mu = float(obj.mu if mu is None else mu)
+        p.pads = [_core.PadParams(**pad) for pad in self.pads]
+        p.combine = getattr(_core.FingerCombination, combine)
+        for k in ("safety_gain", "min_force", "max_force", "ramp_rate", "contact_force", "kp",
+                  "ki", "leak_time", "dynamic_max", "omega_deadband"):
+            setattr(p, k, c[k])
+        cog = np.asarray(obj.cog, float)
+        p.observer.cog = cog[1:]
+        p.observer.inertia = object_inertia(obj) + obj.mass * float(cog[1:] @ cog[1:])
+        return p
+
+    def make_controller(self, obj, mu: float | None = None, combine: str = "Sum"):
+        return _core.SlipController(self.controller_params(obj, mu, combine))
+
+    def make_sim(self, obj, seed: int = 1, noise: bool = True, **true_overrides):
+        """GraspSim of the object with the true contact = knowledge-base mu and pad 0."""
+        sp = _core.GraspSimParams()
+        sp.mu = float(true_overrides.pop("mu", obj.mu))
+        sp.pad = _core.PadParams(**self.pads[0])
+        for k, v in true_overrides.items():
+            setattr(sp, k, v)
+        o = _core.GraspObject()
+        o.mass = obj.mass
+        o.cog = np.asarray(obj.cog, float)
+        o.inertia = object_inertia(obj)
+        o.width = obj.width
+        g = _core.GripperModelParams()
+        for k, v in self.gripper.items():
+            setattr(g, k, v)
+        g.max_force = self.controller["max_force"]
+        s = _core.TactileSensorParams()
+        for k, v in self.sensor.items():
+            setattr(s, k, v if noise or k in ("rate",) else 0.0)
+        s.seed = seed
+        return _core.GraspSim(sp, o, g, s)
+
+
+_SECTIONS = {
+    "controller": ("safety_gain", "min_force", "max_force", "grasp_force", "ramp_rate",
+                   "contact_force", "kp", "ki", "leak_time", "dynamic_max", "omega_deadband"),
+    "gripper": ("stiffness", "max_speed", "force_gain", "lag", "delay", "max_opening"),
+    "sensor": ("rate", "force_noise", "torque_noise", "force_bias", "torque_bias"),
+}
+_POSITIVE = {"controller": ("safety_gain", "min_force", "max_force", "ramp_rate", "leak_time",
+                            "contact_force"),
+             "gripper": ("stiffness", "max_speed", "force_gain", "max_opening"),
+             "sensor": ("rate",)}
+
+
+def object_inertia(obj) -> float:
+    """Inertia about x_O through the CoG [kg m^2] of a uniform box / cylinder."""
+    sy, sz = obj.size[1], obj.size[2]
+    return obj.mass * (sy * sy + sz * sz) / 12.0
+
+
+def top_grasp_pose() -> np.ndarray:
+    """X_WT of a grasp from above: z_T down, x_T (pivot axis) horizontal."""
+    X = np.eye(4)
+    X[:3, :3] = np.diag([1.0, -1.0, -1.0])
+    X[:3, 3] = [0.5, 0.0, 1.0]
+    return X
+
+
+def _axis_rot(axis, angle):
+    axis = np.asarray(axis, float) / np.linalg.norm(axis)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+
+
+def scripted_motion(axis_T, angle=0.0, dist=0.0, T=2.0, t_pre=1.0, t_post=1.0, n=None,
+                    X0=None):
+    """Minimum-jerk rotation by angle [rad] about, or translation by dist [m] along, the tool
+    axis axis_T (in T), lasting T [s] after t_pre [s]; analytic accelerations."""
+    X0 = top_grasp_pose() if X0 is None else np.asarray(X0, float)
+    ax_W = X0[:3, :3] @ (np.asarray(axis_T, float) / np.linalg.norm(axis_T))
+    tend = t_pre + T + t_post
+    n = n or int(tend * 200) + 2
+    ts = np.linspace(0.0, tend, n)
+    u = np.clip((ts - t_pre) / T, 0, 1)
+    inside = (u > 0) & (u < 1)
+    p = 10 * u**3 - 15 * u**4 + 6 * u**5
+    dp = inside * (30 * u**2 - 60 * u**3 + 30 * u**4) / T
+    ddp = inside * (60 * u - 180 * u**2 + 120 * u**3) / T**2
+    X = []
+    for pi in p:
+        M = X0.copy()
+        M[:3, :3] = _axis_rot(ax_W, angle * pi) @ X0[:3, :3]
+        M[:3, 3] = X0[:3, 3] + ax_W * dist * pi
+        X.append(M)
+    a = np.outer(dist * ddp, ax_W)
+    w = np.outer(angle * dp, ax_W)
+    dw = np.outer(angle * ddp, ax_W)
+    return _core.ToolMotion(list(ts), X, a, w, dw)
+
+
+def plot_run(log: dict, path, title: str = "") -> None:
+    """The paper's figure style: grasp force (actual, fn_SA, fn_GP) over time, pivot velocity
+    below, grey bands where pivoting is active."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    t = log["t"]
+    piv = log["mode"] == int(_core.GraspMode.Pivoting)
+    fig, (ax1, ax2) = plt.subplots(2, 1, sharex=True, figsize=(7, 4.5))
+    for ax in (ax1, ax2):
+        edges = np.flatnonzero(np.diff(np.r_[0, piv.astype(int), 0]))
+        for s, e in zip(edges[::2], edges[1::2]):
+            ax.axvspan(t[s], t[min(e, len(t) - 1)], color="0.85", lw=0)
+    ax1.plot(t, log["fn_measured"], "k", label="actual")
+    ax1.plot(t, log["fn_sa"], "b--", label="$f_n^{SA}$")
+    ax1.plot(t, log["fn_gp"], "r:", label="$f_n^{GP}$")
+    ax1.set_ylabel("grasp force [N]")
+    ax1.legend(loc="upper right", fontsize=8)
+    ax2.plot(t, log["omega"], "k")
+    ax2.set_ylabel("pivot velocity [rad/s]")
+    ax2.set_xlabel("time [s]")
+    if title:
+        ax1.set_title(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)

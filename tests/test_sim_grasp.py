@@ -1,0 +1,78 @@
+"""Simulator through Python: gripper.yaml schema, a pose-only (finite-difference) motion versus
+the analytic one, pivoting and estimation recovering the true values."""
+import math
+
+import numpy as np
+import pytest
+
+import pivotplan as pp
+from pivotplan._yaml import SchemaError
+from pivotplan.grasping import GripperConfig, scripted_motion
+from pivotplan.knowledge import KnowledgeBase
+
+
+def test_gripper_yaml_loads_and_schema_names_bad_field(tmp_path):
+    cfg = GripperConfig.default()
+    assert cfg.controller["safety_gain"] == pytest.approx(1.1)
+    text = (pp.data_path("gripper.yaml")).read_text().replace("gamma: 0.28", "gamma: 1.28")
+    bad = tmp_path / "g.yaml"
+    bad.write_text(text)
+    with pytest.raises(SchemaError, match=r"pads\[0\]\.gamma"):
+        GripperConfig.load(bad)
+    bad.write_text((pp.data_path("gripper.yaml")).read_text().replace("stiffness: 3000.0", "stiffness: -3"))
+    with pytest.raises(SchemaError, match="gripper.stiffness"):
+        GripperConfig.load(bad)
+
+
+def test_motion_from_poses_matches_analytic_derivatives():
+    m = scripted_motion([1, 0, 0], math.pi / 2, 0.0, 2.0, 0.5, 0.5, n=801)
+    ts = np.linspace(0, 3.0, 801)
+    poses = [m.sample(t)["X_WT"] for t in ts]
+    fd = pp.ToolMotion(list(ts), poses)  # velocities/accelerations by finite differences
+    for t in (0.9, 1.5, 2.1):
+        a, b = m.sample(t), fd.sample(t)
+        assert np.allclose(a["w_WT"], b["w_WT"], atol=2e-3)
+        assert np.allclose(a["dw_WT"], b["dw_WT"], atol=2e-2)
+
+
+def test_pivoting_through_finite_difference_motion_keeps_object_hanging():
+    kb, cfg = KnowledgeBase.default(), GripperConfig.default()
+    obj = kb["B"]
+    m = scripted_motion([1, 0, 0], math.pi / 2, 0.0, 3.0, 1.0, 1.0)
+    ts = np.linspace(0, 5.0, 1001)
+    motion = pp.ToolMotion(list(ts), [m.sample(t)["X_WT"] for t in ts])  # like a planned path
+    ctrl = cfg.make_controller(obj)
+    log = cfg.make_sim(obj).run(ctrl, motion, [(0.0, "grasp", 5.0), (0.5, "slip_avoidance", 0),
+                                               (0.9, "pivot", 0), (4.2, "slip_avoidance", 0)],
+                                5.0, 0.0, 5.0)
+    assert not log["dropped"]
+    # the fingers turned by 90 degrees, the object stayed near the vertical: its deviation is
+    # bounded by the friction-limited equilibrium (with the dynamic lag)
+    assert abs(log["theta_vertical"][-1]) < 0.3
+    assert log["theta"][-1] == pytest.approx(-math.pi / 2, abs=0.3)
+    piv = log["mode"] == int(pp._core.GraspMode.Pivoting)
+    assert piv.any()
+    # while pivoting, the command tracks fn_GP (after its ramp), never fn_SA
+    assert np.all(log["force_cmd"][piv] >= log["fn_gp"][piv] - 1e-9)
+
+
+@pytest.mark.parametrize("name", ["B", "D"])
+def test_estimation_recovers_mu_and_cog_within_5_percent(name):
+    from pivotplan.experiments.estimation import estimate_cog, estimate_mu
+    obj, cfg = KnowledgeBase.default()[name], GripperConfig.default()
+    mu, _ = estimate_mu(obj, cfg)
+    assert mu == pytest.approx(obj.mu, rel=0.05)
+    cog, mass = estimate_cog(obj, cfg)
+    assert cog[1] == pytest.approx(obj.cog[2], rel=0.05)
+    assert abs(cog[0]) < 0.05 * obj.cog[2]
+    assert mass == pytest.approx(obj.mass, rel=0.05)
+
+
+def test_experiments_registered_and_stability_runs(tmp_path):
+    from pivotplan.experiments import EXPERIMENTS
+    assert {"stability", "sensitivity", "estimation"} <= set(EXPERIMENTS)
+    from pivotplan.experiments import stability
+    log, dev, pivot = stability.run_motion(KnowledgeBase.default()["D"], GripperConfig.default(),
+                                           "y", "translate", 1.2)
+    assert not pivot and not log["dropped"]
+    assert dev.max() < 0.05  # slipping avoidance holds the object in the fingers
