@@ -144,7 +144,6 @@ struct CollisionWorld::Impl {
     bool hit = false;
   };
 
-  Impl() { solver.distance_tolerance = 1e-6; }
 
   const Geom& geom(int g) const {
     const int nr = static_cast<int>(robot_geoms.size());
@@ -219,12 +218,19 @@ struct CollisionWorld::Impl {
   }
 
   // Narrowphase of one pair of pieces; fills distance, witness points and normal of r.
+  //
+  // Separated pairs: FCL's unsigned distance (closed forms for sphere-sphere, sphere-box,
+  // sphere-capsule, sphere-cylinder, capsule-capsule; libccd GJK otherwise, BVH traversal for
+  // meshes). Penetrating or touching pairs: FCL's collide with contacts (box-box: SAT of
+  // boxBox2; sphere pairs: closed forms; other convex pairs: libccd's MPR, whose depth is an
+  // estimate along its portal direction; BVH pieces: per-triangle contacts) and the deepest
+  // contact. FCL's signed distance (EPA) is not used: in FCL 0.7 it aborts the process on an
+  // assertion in ComputeVisiblePatch for touching boxes (met here: a base box on the floor).
   void narrow(const Piece& A, const Piece& B, DistancePair& r) const {
-    const bool any_bvh = A.bvh || B.bvh;
     // FCL swaps a (shape, BVH) pair internally and reports its points and contacts in the
     // swapped order (fcl/narrowphase/distance-inl.h, collision-inl.h of 0.7).
     const bool swapped = !A.bvh && B.bvh;
-    fcl::DistanceRequestd req(true, !any_bvh, 0.0, 0.0, 1e-6, fcl::GST_LIBCCD);
+    fcl::DistanceRequestd req(true, false, 0.0, 0.0, solver.distance_tolerance, fcl::GST_LIBCCD);
     fcl::DistanceResultd res;
     bool ok = true;
     double d = 0.0;
@@ -237,19 +243,19 @@ struct CollisionWorld::Impl {
       pB = res.nearest_points[swapped ? 0 : 1];
       ok = std::isfinite(d) && pA.allFinite() && pB.allFinite();
     } catch (const std::exception&) {
-      ok = false;  // FCL's EPA throws FailedAtThisConfiguration on degenerate polytopes
+      ok = false;
     }
     const Eigen::Vector3d diff = pB - pA;
     const double len = diff.norm();
-    if (ok && std::abs(d) > 1e-9 && len > 1e-9 && !(any_bvh && d <= 0.0)) {
+    if (ok && d > 1e-9 && len > 1e-9) {
       r.distance = d;
       r.p_WA = pA;
       r.p_WB = pB;
-      r.n_W = (d > 0.0 ? diff : -diff) / len;
+      r.n_W = diff / len;
       return;
     }
-    // Touching, penetrating a BVH, or a failed EPA: FCL's collide gives contact normals
-    // ("pointing from o1 to o2", fcl/narrowphase/contact.h) and depths.
+    // Touching or penetrating: FCL's collide gives contact normals ("pointing from o1 to o2",
+    // fcl/narrowphase/contact.h) and depths.
     fcl::CollisionRequestd creq(16, true);
     creq.gjk_solver_type = fcl::GST_LIBCCD;
     fcl::CollisionResultd cres;
@@ -276,12 +282,13 @@ struct CollisionWorld::Impl {
         return;
       }
     }
-    // No usable contact: exact touching (or a solver failure); the normal between the
-    // bounding-sphere centres.
-    Eigen::Vector3d n = B.c_W - A.c_W;
+    // No usable contact: touching within the solver tolerance (or a solver failure); the
+    // normal between the bounding-sphere centres.
+    const Eigen::Vector3d n = B.c_W - A.c_W;
     r.n_W = n.norm() > 1e-12 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::UnitZ();
     const double dist = ok ? std::max(0.0, d) : 0.0;
-    const Eigen::Vector3d mid = ok ? Eigen::Vector3d(0.5 * (pA + pB)) : Eigen::Vector3d(0.5 * (A.c_W + B.c_W));
+    const Eigen::Vector3d mid =
+        ok ? Eigen::Vector3d(0.5 * (pA + pB)) : Eigen::Vector3d(0.5 * (A.c_W + B.c_W));
     r.distance = dist;
     r.p_WA = mid - 0.5 * dist * r.n_W;
     r.p_WB = mid + 0.5 * dist * r.n_W;
@@ -371,6 +378,9 @@ CollisionWorld::CollisionWorld(const RobotModel& model, const AllowedCollisionMa
     : impl_(std::make_unique<Impl>()) {
   Impl& m = *impl_;
   m.options = options;
+  if (!(options.distance_tolerance > 0.0) || !(options.distance_tolerance < 1e-2))
+    throw InputError("CollisionWorldOptions.distance_tolerance must be in (0, 0.01) m");
+  m.solver.distance_tolerance = options.distance_tolerance;
   m.acm = acm;
   if (model.hasObject() && options.allow_object_contacts)
     m.acm.allowObjectContacts(model, options.object_touch_tolerance);

@@ -35,20 +35,30 @@ namespace pivotplan {
 
 /// One pair of geometries closer than the query's influence distance.
 ///
-/// distance [m] is signed: > 0 the separation (GJK, libccd); < 0 minus the penetration depth
-/// (EPA of libccd for primitive and convex pairs; for a pair with a BVH mesh piece, the largest
-/// per-triangle contact depth of FCL's collide, a lower bound of the true depth); 0 only at
-/// exact touching. Penetration is never reported as positive (for BVH pieces: as long as a
-/// triangle intersects the other shape).
+/// distance [m] is signed:
+/// - > 0: the separation, from FCL's distance: closed forms for sphere-sphere, sphere-box,
+///   sphere-capsule, sphere-cylinder and capsule-capsule, libccd's GJK for other convex pairs
+///   (solver tolerance 1e-6 m; checked to 1e-4 m against closed forms), the BVH traversal for
+///   mesh pieces;
+/// - < 0: minus the penetration depth of FCL's collide (deepest of up to 16 contacts): exact
+///   for box-box (SAT, boxBox2) and the sphere pairs, libccd's MPR estimate (depth along MPR's
+///   direction) for other convex pairs, the largest per-triangle depth for BVH pieces;
+/// - 0: touching within the solver tolerance.
+/// Penetration is never reported as positive (for BVH pieces, as long as a triangle
+/// intersects the other shape: a shape wholly inside a mesh surface is not seen).
+/// FCL's signed distance (EPA) is deliberately not used: in FCL 0.7 it can abort the process
+/// on an internal assertion for touching boxes.
 ///
-/// p_WA, p_WB [m, world]: witness points, on A's and B's surfaces when separated; when
-/// penetrating, A's point deepest inside B and B's point deepest inside A (EPA), so that always
-/// p_WB - p_WA = distance * n_W (to the solver tolerance, 1e-6 m).
+/// p_WA, p_WB [m, world]: separated: the closest points, on A's and B's surfaces. Penetrating:
+/// the contact point c of FCL moved by half the depth along -+n (p_WA = c + depth/2 n,
+/// p_WB = c - depth/2 n), approximate locations of each body's deepest point. In both cases
+/// p_WB - p_WA = distance * n_W.
 ///
 /// n_W: unit normal from A to B: moving B along n_W (or A against it) increases the distance,
-/// so d(distance)/dt = n_W . (v_B - v_A) with v the velocities of the witness points. It is
-/// (p_WB - p_WA) / distance when |distance| > 1e-9 m; otherwise (touching) the contact normal
-/// of FCL's collide, or if that reports none the direction between the bounding-sphere centres.
+/// so d(distance)/dt = n_W . (v_B - v_A) with v the velocities of the witness points (the
+/// planner's row). Separated: (p_WB - p_WA) / distance; penetrating or touching: the contact
+/// normal of FCL's collide; if FCL reports no contact at touching: the direction between the
+/// bounding-sphere centres.
 struct DistancePair {
   int a = -1;       ///< Geometry index of A: always a robot or object geometry.
   int b = -1;       ///< Geometry index of B: robot/object geometry, or environment object.
@@ -70,6 +80,10 @@ struct CollisionWorldOptions {
   /// (AllowedCollisionMatrix::allowObjectContacts), on top of the given matrix.
   bool allow_object_contacts = true;
   double object_touch_tolerance = 2e-3;  ///< [m], see allowObjectContacts.
+  /// libccd GJK termination: stop when an iteration improves the distance by less than this
+  /// [m]. GJK converges slowly between curved shapes (cylinder-cylinder): at 1e-6 the normal
+  /// erred 2-3e-3 rad there, too much for the planner's rate rows; see the benchmark for cost.
+  double distance_tolerance = 1e-9;
 };
 
 /// Robot geometry + environment, queried after update(). Build a new world after attaching or
