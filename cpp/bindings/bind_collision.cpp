@@ -1,7 +1,211 @@
+// Python face of the collision area: CollisionWorld, DistancePair, AllowedCollisionMatrix.
+#include <optional>
+
 #include "bindings.hpp"
+#include "pivotplan/collision/allowed_collision_matrix.hpp"
+#include "pivotplan/collision/collision_world.hpp"
+#include "pivotplan/common/error.hpp"
 
 namespace py = pybind11;
 
 namespace pivotplan::bindings {
-void bind_collision(py::module_& m) { (void)m; }
+namespace {
+
+// A CollisionWorld tied to the Python RobotModel it was built from (kept alive by pybind11);
+// queries take q and run forward kinematics in the model's workspace.
+struct PyCollisionWorld {
+  PyCollisionWorld(PyRobotModel& m, const AllowedCollisionMatrix& acm,
+                   const CollisionWorldOptions& o)
+      : model(&m), dof(m.model.dof()), bodies(m.model.numBodies()), world(m.model, acm, o) {}
+  void update(const Eigen::VectorXd& q) {
+    if (model->model.dof() != dof || model->model.numBodies() != bodies)
+      throw InputError(
+          "CollisionWorld: the RobotModel changed (object attached or detached) since this "
+          "world was built; build a new CollisionWorld");
+    checkConfiguration(model->model, q);
+    forwardKinematics(model->model, model->data, q);
+    world.update(model->data);
+  }
+  PyRobotModel* model;
+  int dof, bodies;
+  CollisionWorld world;
+  std::vector<DistancePair> scratch;
+};
+
+CollisionWorldOptions::MeshMode meshMode(const std::string& s) {
+  if (s == "auto") return CollisionWorldOptions::MeshMode::Auto;
+  if (s == "bvh") return CollisionWorldOptions::MeshMode::Bvh;
+  throw InputError("CollisionWorld mesh_mode must be 'auto' or 'bvh' (got '" + s + "')");
+}
+
+}  // namespace
+
+void bind_collision(py::module_& m) {
+  using Acm = AllowedCollisionMatrix;
+  py::class_<DistancePair>(m, "DistancePair",
+                           "A pair of geometries closer than the influence distance. distance "
+                           "[m] signed (< 0: penetration depth); p_WA, p_WB witness points in "
+                           "the world [m]; n_W unit normal from A to B, so that "
+                           "d(distance)/dt = n_W . (v_B - v_A).")
+      .def_readonly("a", &DistancePair::a, "Geometry index of A (a robot or object geometry).")
+      .def_readonly("b", &DistancePair::b, "Geometry index of B (robot or environment).")
+      .def_readonly("body_a", &DistancePair::body_a, "Body index of A.")
+      .def_readonly("body_b", &DistancePair::body_b, "Body index of B, -1 for the environment.")
+      .def_readonly("distance", &DistancePair::distance,
+                    "Signed distance [m]: > 0 separation, < 0 minus the penetration depth.")
+      .def_readonly("p_WA", &DistancePair::p_WA, "Witness point on A in the world [m].")
+      .def_readonly("p_WB", &DistancePair::p_WB, "Witness point on B in the world [m].")
+      .def_readonly("n_W", &DistancePair::n_W, "Unit normal from A to B in the world.")
+      .def("__repr__", [](const DistancePair& p) {
+        return "DistancePair(a=" + std::to_string(p.a) + ", b=" + std::to_string(p.b) +
+               ", distance=" + std::to_string(p.distance) + ")";
+      });
+
+  py::class_<Acm>(m, "AllowedCollisionMatrix",
+                  "Body pairs excluded from collision checking, each with a reason "
+                  "('adjacent', 'never', 'always', 'object', 'user', 'disallowed').")
+      .def(py::init<>(), "An empty matrix: every pair is checked.")
+      .def_static(
+          "compute",
+          [](const PyRobotModel& model, int samples, std::uint64_t seed, double always_fraction,
+             double object_touch_tolerance) {
+            AcmOptions o;
+            o.samples = samples;
+            o.seed = seed;
+            o.always_fraction = always_fraction;
+            o.object_touch_tolerance = object_touch_tolerance;
+            return Acm::compute(model.model, o);
+          },
+          py::arg("model"), py::arg("samples") = 2000, py::arg("seed") = 1,
+          py::arg("always_fraction") = 1.0, py::arg("object_touch_tolerance") = 2e-3,
+          "Compute the matrix of a robot: adjacent bodies (rigid groups and the groups one "
+          "joint connects), pairs that never collide / collide in at least always_fraction of "
+          "`samples` random configurations (deterministic for a seed), and with an object "
+          "attached the bodies within object_touch_tolerance [m] of it.")
+      .def("allow", &Acm::allow, py::arg("a"), py::arg("b"),
+           "Allow a pair of bodies (by name): it is not checked.")
+      .def("disallow", &Acm::disallow, py::arg("a"), py::arg("b"),
+           "Force a pair of bodies to be checked, overriding any rule.")
+      .def("is_allowed", &Acm::isAllowed, py::arg("a"), py::arg("b"),
+           "True if the pair of bodies is not checked.")
+      .def(
+          "reason",
+          [](const Acm& acm, const std::string& a, const std::string& b) -> py::object {
+            Acm::Reason r;
+            if (!acm.find(a, b, &r)) return py::none();
+            return py::str(to_string(r));
+          },
+          py::arg("a"), py::arg("b"), "The pair's reason string, or None if it has no entry.")
+      .def(
+          "entries",
+          [](const Acm& acm) {
+            py::list out;
+            for (const auto& e : acm.entries())
+              out.append(py::make_tuple(e.a, e.b, to_string(e.reason)));
+            return out;
+          },
+          "All entries as (body_a, body_b, reason) tuples, sorted.")
+      .def("__len__", &Acm::size, "Number of entries.")
+      .def("to_string", &Acm::toString, "The matrix as YAML text (see from_string).")
+      .def_static("from_string", &Acm::fromString, py::arg("text"),
+                  py::arg("source") = "<string>",
+                  "Parse to_string()'s text; ValueError names `source` and the line.")
+      .def("save", &Acm::save, py::arg("path"), "Write the YAML text to a file.")
+      .def_static("load", &Acm::load, py::arg("path"), "Read a file written by save().")
+      .def("__eq__", [](const Acm& a, const Acm& b) { return a == b; }, py::arg("other"),
+           "Same entries.");
+
+  py::class_<PyCollisionWorld>(
+      m, "CollisionWorld",
+      "FCL collision world of a RobotModel (its links and attached object) and static "
+      "environment objects. Build a new one after attaching or detaching an object.")
+      .def(py::init([](PyRobotModel& model, std::optional<Acm> acm, const std::string& mesh_mode,
+                       bool allow_object_contacts, double distance_tolerance) {
+             CollisionWorldOptions o;
+             o.mesh_mode = meshMode(mesh_mode);
+             o.allow_object_contacts = allow_object_contacts;
+             o.distance_tolerance = distance_tolerance;
+             return std::make_unique<PyCollisionWorld>(model, acm ? *acm : Acm(), o);
+           }),
+           py::arg("model"), py::arg("acm") = py::none(), py::arg("mesh_mode") = "auto",
+           py::arg("allow_object_contacts") = true, py::arg("distance_tolerance") = 1e-9,
+           py::keep_alive<1, 2>(),
+           "model: the RobotModel; acm: an AllowedCollisionMatrix (None: check every pair); "
+           "mesh_mode 'auto' (convex pieces where convex, else BVH) or 'bvh'; "
+           "allow_object_contacts: also allow the attached object against the bodies touching "
+           "it; distance_tolerance: GJK termination [m].")
+      .def(
+          "add_environment_object",
+          [](PyCollisionWorld& w, const std::string& name, const Shape& shape,
+             const Eigen::Matrix4d& X_WS) {
+            return w.world.addEnvironmentObject(name, shape, toIsometry(X_WS, name + " X_WS"));
+          },
+          py::arg("name"), py::arg("shape"), py::arg("X_WS"),
+          "Add a static object: a Shape at pose X_WS (4x4, metres). Returns its geometry index.")
+      .def("clear_environment", [](PyCollisionWorld& w) { w.world.clearEnvironment(); },
+           "Remove all environment objects.")
+      .def(
+          "distances",
+          [](PyCollisionWorld& w, const Eigen::VectorXd& q, double influence_distance) {
+            w.update(q);
+            w.world.computeDistances(influence_distance, w.scratch);
+            return w.scratch;
+          },
+          py::arg("q"), py::arg("influence_distance"),
+          "All relevant pairs closer than influence_distance [m] at configuration q [rad, m], "
+          "as a list of DistancePair sorted by (a, b).")
+      .def(
+          "min_distance",
+          [](PyCollisionWorld& w, const Eigen::VectorXd& q) {
+            w.update(q);
+            return w.world.minDistance();
+          },
+          py::arg("q"),
+          "The closest relevant pair at q (exact; distance = inf and a = -1 if none).")
+      .def(
+          "any_collision",
+          [](PyCollisionWorld& w, const Eigen::VectorXd& q, double margin) {
+            w.update(q);
+            return w.world.anyCollision(margin);
+          },
+          py::arg("q"), py::arg("margin") = 0.0,
+          "True if a relevant pair is closer than margin [m] at q (0: penetrating or touching).")
+      .def(
+          "pair_distance",
+          [](PyCollisionWorld& w, const Eigen::VectorXd& q, int a, int b) {
+            w.update(q);
+            return w.world.pairDistance(a, b);
+          },
+          py::arg("q"), py::arg("a"), py::arg("b"),
+          "Distance of one pair of geometries at q regardless of the matrix (a: robot geometry).")
+      .def_property_readonly("num_geometries", [](const PyCollisionWorld& w) { return w.world.numGeometries(); },
+                             "Number of geometries (robot first, then environment).")
+      .def_property_readonly("num_robot_geometries",
+                             [](const PyCollisionWorld& w) { return w.world.numRobotGeometries(); },
+                             "Number of robot and object geometries.")
+      .def_property_readonly(
+          "geometry_names",
+          [](const PyCollisionWorld& w) {
+            std::vector<std::string> n;
+            for (int g = 0; g < w.world.numGeometries(); ++g) n.push_back(w.world.geometryName(g));
+            return n;
+          },
+          "Names of all geometries by index.")
+      .def("geometry_index", [](const PyCollisionWorld& w, const std::string& name) { return w.world.geometryIndex(name); },
+           py::arg("name"), "Index of a geometry by name (ValueError if unknown).")
+      .def(
+          "geometry_body",
+          [](const PyCollisionWorld& w, int g) {
+            const int b = w.world.geometryBody(g);
+            return b < 0 ? std::string() : w.model->model.body(b).name;
+          },
+          py::arg("g"), "Body (frame) name of a geometry, '' for an environment object.")
+      .def("geometry_pose", [](const PyCollisionWorld& w, int g) { return toMatrix(w.world.geometryPose(g)); },
+           py::arg("g"), "World pose (4x4, metres) of a geometry at the last query.")
+      .def("is_pair_checked", [](const PyCollisionWorld& w, int a, int b) { return w.world.isPairChecked(a, b); },
+           py::arg("a"), py::arg("b"), "True if distances() considers the pair (a: robot geometry).")
+      .def_property_readonly("acm", [](const PyCollisionWorld& w) { return w.world.allowedCollisionMatrix(); },
+                             "The AllowedCollisionMatrix in use (a copy).");
+}
+
 }  // namespace pivotplan::bindings

@@ -9,6 +9,7 @@ from importlib import metadata as _metadata
 
 from . import _core
 from ._core import CollisionGeometry, InputError, RobotModel, Shape, ShapeType
+from ._core import AllowedCollisionMatrix, CollisionWorld, DistancePair
 from ._data import data_path
 
 try:
@@ -25,7 +26,10 @@ def _default_robot() -> RobotModel:
 RobotModel.default = staticmethod(_default_robot)
 
 __all__ = [
+    "AllowedCollisionMatrix",
     "CollisionGeometry",
+    "CollisionWorld",
+    "DistancePair",
     "InputError",
     "RobotModel",
     "Shape",
