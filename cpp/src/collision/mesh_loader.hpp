@@ -23,6 +23,7 @@ std::vector<MeshPiece> loadMeshPieces(const std::string& path, const Eigen::Vect
 
 /// Closed and convex test: every edge in exactly two triangles, and every vertex on one side of
 /// every (non-degenerate) triangle's plane within tol * (bounding box diagonal).
-bool isClosedConvex(const MeshPiece& piece, double tol = 1e-9);
+/// 1e-6: float32 files (STL) and 6-digit text files round coplanar facets by ~1e-7 relative.
+bool isClosedConvex(const MeshPiece& piece, double tol = 1e-6);
 
 }  // namespace pivotplan::collision_detail

@@ -13,7 +13,7 @@
 //
 // Meshes (Shape::Type::Mesh, STL/OBJ/DAE read by assimp): every sub-mesh of the file, with its
 // node transform and the shape's scale applied, becomes one piece. A piece that is closed and
-// convex (every vertex behind every face plane, tolerance 1e-9 of its size) is an fcl::Convex
+// convex (every vertex behind every face plane, tolerance 1e-6 of its size) is an fcl::Convex
 // (GJK on its vertices: ~2 us against a box), any other piece a BVHModel<OBBRSS> of its
 // triangles (~35 us; a surface: a shape wholly inside a BVH piece is not seen as penetrating).
 // MeshMode::Bvh forces one BVH per mesh. A geometry's distance is the minimum over its pieces.
