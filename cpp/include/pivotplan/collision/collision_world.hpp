@@ -7,7 +7,7 @@
 // Geometry indices: 0 .. numRobotGeometries()-1 are model.collisionGeometries() in order (the
 // attached object's shape last); environment objects follow, in the order they were added.
 //
-// Distances (see DistancePair): FCL 0.7, GJK/EPA of libccd (GST_LIBCCD). FCL 0.7's own GJK
+// Distances (see DistancePair): FCL 0.7 with libccd's GJK (GST_LIBCCD), contacts for penetration. FCL 0.7's own GJK
 // (GST_INDEP) was measured to err up to 17 mm on box-box and 8 mm on cylinder-box distances
 // (issue 3); libccd is exact to 1e-4 m there, and the tests check it against closed forms.
 //
@@ -38,7 +38,8 @@ namespace pivotplan {
 /// distance [m] is signed:
 /// - > 0: the separation, from FCL's distance: closed forms for sphere-sphere, sphere-box,
 ///   sphere-capsule, sphere-cylinder and capsule-capsule, libccd's GJK for other convex pairs
-///   (solver tolerance 1e-6 m; checked to 1e-4 m against closed forms), the BVH traversal for
+///   (termination options.distance_tolerance, default 1e-9 m; checked to 1e-4 m against
+///   closed forms), the BVH traversal for
 ///   mesh pieces;
 /// - < 0: minus the penetration depth of FCL's collide (deepest of up to 16 contacts): exact
 ///   for box-box (SAT, boxBox2) and the sphere pairs, libccd's MPR estimate (depth along MPR's
