@@ -7,15 +7,15 @@ namespace py = pybind11;
 namespace pivotplan::bindings {
 
 void bind_switching(py::module_& m) {
-  py::enum_<GraspMode>(m, "GraspMode", "Grasp control modality.")
-      .value("SlippingAvoidance", GraspMode::SlippingAvoidance)
-      .value("GripperPivoting", GraspMode::GripperPivoting);
+  py::enum_<Modality>(m, "Modality", "Grasp control modality: slipping avoidance or gripper pivoting.")
+      .value("SlippingAvoidance", Modality::SlippingAvoidance)
+      .value("GripperPivoting", Modality::GripperPivoting);
 
   py::class_<SwitchEvent>(m, "SwitchEvent", "Switch to `mode` at time t [s] (planned sample index).")
-      .def(py::init([](double t, GraspMode mode, int sample) { return SwitchEvent{t, mode, sample}; }),
+      .def(py::init([](double t, Modality mode, int sample) { return SwitchEvent{t, mode, sample}; }),
            py::arg("t"), py::arg("mode"), py::arg("sample"), "An event at t [s].")
       .def_readonly("t", &SwitchEvent::t, "[s]")
-      .def_readonly("mode", &SwitchEvent::mode, "GraspMode from t on.")
+      .def_readonly("mode", &SwitchEvent::mode, "Modality from t on.")
       .def_readonly("sample", &SwitchEvent::sample, "Index of the planned sample.")
       .def("__repr__", [](const SwitchEvent& e) {
         return std::string("SwitchEvent(t=") + std::to_string(e.t) + ", " + to_string(e.mode) + ")";

@@ -8,16 +8,16 @@ from __future__ import annotations
 from importlib import metadata as _metadata
 
 from . import _core
-from ._core import CollisionGeometry, InputError, RobotModel, Shape, ShapeType
-from ._core import GraspSim, LimitSurface, SlipController, SlipControllerParams, ToolMotion
+from ._core import (AllowedCollisionMatrix, CollisionGeometry, CollisionWorld, DistancePair,
+                    GraspMode, GraspSim, InputError, LimitSurface, Modality, PlanStatus,
+                    RobotModel, Shape, ShapeType, SlipController, SlipControllerParams,
+                    SwitchEvent, SwitchRuntime, ToolMotion)
 from ._data import data_path
-from . import knowledge
+from . import knowledge, scene, planner
 from .knowledge import KnowledgeBase, ObjectInfo
-from . import scene, planner
 from .scene import Scene
-from .planner import (Planner, PlannerOptions, PickAndPlacePlan, Trajectory, axis_goal,
+from .planner import (PickAndPlacePlan, Planner, PlannerOptions, Trajectory, axis_goal,
                       joint_goal, modality_switch, orientation_goal, pose_goal, position_goal)
-from ._core import GraspMode, PlanStatus, SwitchEvent, SwitchRuntime
 
 try:
     __version__ = _metadata.version("pivotplan")
@@ -33,33 +33,37 @@ def _default_robot() -> RobotModel:
 RobotModel.default = staticmethod(_default_robot)
 
 __all__ = [
+    "AllowedCollisionMatrix",
     "CollisionGeometry",
-    "GraspSim",
-    "LimitSurface",
-    "SlipController",
-    "SlipControllerParams",
-    "ToolMotion",
-    "InputError",
+    "CollisionWorld",
+    "DistancePair",
     "GraspMode",
+    "GraspSim",
+    "InputError",
+    "KnowledgeBase",
+    "LimitSurface",
+    "Modality",
+    "ObjectInfo",
     "PickAndPlacePlan",
     "PlanStatus",
     "Planner",
     "PlannerOptions",
+    "RobotModel",
     "Scene",
+    "Shape",
+    "ShapeType",
+    "SlipController",
+    "SlipControllerParams",
     "SwitchEvent",
     "SwitchRuntime",
+    "ToolMotion",
     "Trajectory",
     "axis_goal",
+    "data_path",
     "joint_goal",
     "modality_switch",
     "orientation_goal",
     "pose_goal",
     "position_goal",
-    "KnowledgeBase",
-    "ObjectInfo",
-    "RobotModel",
-    "Shape",
-    "ShapeType",
-    "data_path",
     "__version__",
 ]

@@ -7,8 +7,8 @@
 
 namespace pivotplan {
 
-const char* to_string(GraspMode mode) {
-  return mode == GraspMode::GripperPivoting ? "gripper_pivoting" : "slipping_avoidance";
+const char* to_string(Modality mode) {
+  return mode == Modality::GripperPivoting ? "gripper_pivoting" : "slipping_avoidance";
 }
 
 std::vector<SwitchEvent> deriveSwitchEvents(const std::vector<double>& t,
@@ -35,8 +35,8 @@ std::vector<SwitchEvent> deriveSwitchEvents(const std::vector<double>& t,
       was_held = false;
       continue;
     }
-    const GraspMode mode = std::abs(v[i]) > options.threshold ? GraspMode::GripperPivoting
-                                                              : GraspMode::SlippingAvoidance;
+    const Modality mode = std::abs(v[i]) > options.threshold ? Modality::GripperPivoting
+                                                              : Modality::SlippingAvoidance;
     if (!was_held || raw.empty() || raw.back().mode != mode)
       raw.push_back({t[i], mode, static_cast<int>(i)});
     was_held = true;

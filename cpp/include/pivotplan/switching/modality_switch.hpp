@@ -7,13 +7,13 @@
 
 namespace pivotplan {
 
-enum class GraspMode { SlippingAvoidance = 0, GripperPivoting = 1 };
-const char* to_string(GraspMode mode);
+enum class Modality { SlippingAvoidance = 0, GripperPivoting = 1 };
+const char* to_string(Modality mode);
 
 /// Switch to `mode` at time t [s]; `sample` is the index of the trajectory sample it starts at.
 struct SwitchEvent {
   double t = 0.0;
-  GraspMode mode = GraspMode::SlippingAvoidance;
+  Modality mode = Modality::SlippingAvoidance;
   int sample = 0;
 };
 
