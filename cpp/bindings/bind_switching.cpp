@@ -28,7 +28,13 @@ void bind_switching(py::module_& m) {
       .def_readwrite("min_duration", &ModalitySwitchOptions::min_duration,
                      "Segments shorter than this [s] merge into their neighbour.");
 
-  m.def("derive_switch_events", &deriveSwitchEvents, py::arg("t"), py::arg("pivot_velocity"),
+  m.def("derive_switch_events",
+        [](const std::vector<double>& t, const std::vector<double>& pivot_velocity,
+           const std::vector<bool>& holding, const ModalitySwitchOptions& options) {
+          return deriveSwitchEvents(t, pivot_velocity,
+                                    std::vector<char>(holding.begin(), holding.end()), options);
+        },
+        py::arg("t"), py::arg("pivot_velocity"),
         py::arg("holding"), py::arg("options") = ModalitySwitchOptions{},
         "Switch events from sample times [s], the pivot velocity [rad/s] and held flags.");
 
