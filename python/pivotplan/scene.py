@@ -260,8 +260,9 @@ def _floor() -> Obstacle:
 
 
 def _floor_picks() -> dict[str, Spot]:
-    """Pick spots on the floor in front of the robot's start (x forward)."""
-    xs = [(0.95, 0.35), (0.95, -0.35), (1.05, 0.12), (1.05, -0.12)]
+    """Pick spots on the floor to both sides ahead of the robot's start (x forward), clear of
+    the straight drive to the desk or shelf."""
+    xs = [(0.75, 0.70), (0.75, -0.70), (1.05, 0.70), (1.05, -0.70)]
     return {f"floor_{i + 1}": Spot(f"floor_{i + 1}", xy, "floor", (1.0, 0.0, 0.0))
             for i, xy in enumerate(xs)}
 

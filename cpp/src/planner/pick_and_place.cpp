@@ -257,7 +257,10 @@ void Executive::run(const Eigen::VectorXd& q0) {
     m.lock_pivot = req_.lock_pivot;
     if (!move(m)) return;
   }
-  // 6. Insert: straight into the place, above it; 7. lower onto the support.
+  // 6. Insert: straight into the place, above it; 7. lower onto the support. With a fixed goal
+  //    angle the tool keeps it; with a free one the gripper may still turn about the closing
+  //    axis (collision avoidance tilts it under a low layer) while the pivot keeps the object
+  //    hanging.
   const Eigen::Matrix3d R_WT_goal = pose(q_, T).linear();
   for (int phase = 0; phase < 2; ++phase) {
     Motion m;
@@ -265,12 +268,12 @@ void Executive::run(const Eigen::VectorXd& q0) {
     m.goals.push_back(shared(PositionTask(O, phase == 0 ? above_place : X_WOplace.translation(),
                                           opt.gains)));
     m.goals.push_back(shared(OrientationTask(O, X_WOplace.linear(), opt.gains)));
-    m.goals.push_back(shared(OrientationTask(T, R_WT_goal, opt.gains)));
+    if (req_.goal_angle) m.goals.push_back(shared(OrientationTask(T, R_WT_goal, opt.gains)));
     if (phase == 1 && !req_.place_support.empty()) {
       m.ignore = {req_.place_support};
       m.ignore_links = {obj};
     }
-    m.lock_pivot = true;  // the angle is set: no pivoting inside the shelf
+    m.lock_pivot = req_.lock_pivot;
     if (!move(m)) return;
   }
   res_.goal_angle = approachAngle(pose(q_, T).linear(), req_.forward_place);

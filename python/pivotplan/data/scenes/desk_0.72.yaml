@@ -52,8 +52,8 @@ objects:
 pick_spots:
   floor_1:
     xy:
-    - 0.95
-    - 0.35
+    - 0.75
+    - 0.7
     surface: floor
     forward:
     - 1.0
@@ -61,8 +61,8 @@ pick_spots:
     - 0.0
   floor_2:
     xy:
-    - 0.95
-    - -0.35
+    - 0.75
+    - -0.7
     surface: floor
     forward:
     - 1.0
@@ -71,7 +71,7 @@ pick_spots:
   floor_3:
     xy:
     - 1.05
-    - 0.12
+    - 0.7
     surface: floor
     forward:
     - 1.0
@@ -80,7 +80,7 @@ pick_spots:
   floor_4:
     xy:
     - 1.05
-    - -0.12
+    - -0.7
     surface: floor
     forward:
     - 1.0
