@@ -152,7 +152,7 @@ void Executive::run(const Eigen::VectorXd& q0) {
   }
   const Eigen::Isometry3d X_WOpick = graspFrame(req_.p_WPick, req_.forward_pick);
   const Eigen::Isometry3d X_WOplace = graspFrame(req_.p_WPlace, req_.forward_place);
-  Eigen::Vector3d f_place = X_WOplace.linear().col(1) * -1.0;
+  const Eigen::Vector3d f_place = -X_WOplace.linear().col(1);
 
   // Joint names: the robot's plus the pivot joint.
   auto& traj = res_.trajectory;
@@ -289,13 +289,14 @@ void Executive::run(const Eigen::VectorXd& q0) {
   planner_.mutableEnvironment().objects.push_back(placed);
   planner_.refresh();
   q_ = Eigen::VectorXd(q_.head(model().dof()));
-  // 9. Retreat along -forward, orientation held; the fingers may graze the released object.
+  // 9. Retreat: back out along the approach axis (-z_T), the way the fingers came in,
+  //    orientation held; the fingers may graze the released object.
   {
     Motion m;
     m.name = "retreat";
     const Eigen::Isometry3d X = pose(q_, T);
-    m.goals.push_back(shared(PositionTask(T, X.translation() - req_.retreat_distance * f_place,
-                                          opt.gains)));
+    m.goals.push_back(shared(PositionTask(
+        T, X.translation() - req_.retreat_distance * X.linear().col(2), opt.gains)));
     m.goals.push_back(shared(OrientationTask(T, X.linear(), opt.gains)));
     m.ignore = {placed.name};
     m.ignore_links = existing(fingers);

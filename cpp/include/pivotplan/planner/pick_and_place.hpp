@@ -38,7 +38,7 @@ struct PickAndPlaceRequest {
   double pregrasp_distance = 0.10;  ///< Approach distance along z_T [m].
   double lift_height = 0.04;        ///< Lift after the grasp, and above the place [m].
   double preplace_distance = 0.30;  ///< Stand-off in front of the place along -forward [m].
-  double retreat_distance = 0.20;   ///< Retreat along -forward after release [m].
+  double retreat_distance = 0.20;   ///< Retreat along -z_T (backing out) after release [m].
   double grasp_time = 0.5;          ///< Duration of closing / opening the gripper [s].
   double open_margin = 0.03;        ///< Opening beyond the object's width when open [m].
   double verify_step = 0.005;       ///< Verification resolution [m].
