@@ -163,6 +163,10 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
   for (int i = 0; i < std::min(3, model_.robotDof()); ++i)
     if (model_.joints()[i].name.rfind("odom_", 0) == 0) I.cost[i] = options_.base_cost;
   if (held) I.cost[model_.pivotDof()] = options_.pivot_cost;
+  // Locked dofs: a prohibitive cost instead of lb = ub = 0 (a degenerate box slows the
+  // solvers down); the step then zeroes them exactly.
+  for (int i = 0; i < n; ++i)
+    if (I.locked[i]) I.cost[i] = 1e8;
   I.qd.setZero(n);
   I.Ja.resize(3, n);
   I.Jb.resize(3, n);
@@ -222,7 +226,7 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
     if (pivot_task) I.builder.addTask(*pivot_task, ctx);
     I.builder.addDamping(options_.damping, I.cost);
     QpProblem& qp = I.builder.problem();
-    jointVelocityBounds(ctx, options_.limits, I.locked, qp.lb, qp.ub);
+    jointVelocityBounds(ctx, options_.limits, Eigen::VectorXi(), qp.lb, qp.ub);
     int used_pairs = 0;
     for (const DistancePair& p : I.pairs) {
       if (ignored(p)) continue;
@@ -316,6 +320,9 @@ bool MotionPlanner::verify(const Motion& motion, const std::vector<Eigen::Vector
   auto check = [&](const Eigen::VectorXd& q, std::size_t k) {
     forwardKinematics(model_, I.data, q);
     I.world.update(I.data);
+    // Fast path: nothing touches at all (a broadphase-pruned boolean query).
+    if (!I.world.anyCollision(0.0)) return true;
+    // Something touches: exact distances, the motion's ignore rules, name the pair.
     I.pairs.clear();
     I.world.computeDistances(options_.influence_distance, I.pairs);
     for (const DistancePair& p : I.pairs) {
@@ -352,7 +359,7 @@ bool MotionPlanner::verify(const Motion& motion, const std::vector<Eigen::Vector
       if (!check((1 - u) * samples[k - 1] + u * samples[k], k)) return false;
     }
   }
-  if (min_distance) *min_distance = dmin;
+  if (min_distance) *min_distance = dmin;  // +inf when nothing came near enough to look
   return true;
 }
 

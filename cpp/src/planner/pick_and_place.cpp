@@ -112,7 +112,7 @@ bool Executive::move(Motion motion) {
   std::string why;
   const bool ok = planner_.verify(motion, samples, req_.verify_step, &dmin, &why);
   verify_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-  res_.min_distance = std::min(res_.min_distance, dmin);
+  res_.min_distance = std::min({res_.min_distance, dmin, r.min_distance});
   if (!ok) return fail(PlanStatus::VerificationFailed, why);
   q_ = q;
   return true;

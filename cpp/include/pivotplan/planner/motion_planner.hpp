@@ -116,8 +116,10 @@ class MotionPlanner {
 
   /// The verification pass for samples planned by one motion (same ignore rules): interpolates
   /// between consecutive samples so that no point of any link or of the object moves more than
-  /// `max_step` [m], computes exact distances and reports the first penetration. Returns true
-  /// if nothing penetrates; `min_distance` gets the smallest distance seen [m].
+  /// `max_step` [m], and at each point checks for contact (a boolean broadphase query first;
+  /// exact distances only where something touches). Returns true if nothing that the motion
+  /// does not ignore touches or penetrates; otherwise `reason` names the pair and the sample.
+  /// `min_distance` gets the smallest exact distance computed [m] (+inf if nothing touched).
   bool verify(const Motion& motion, const std::vector<Eigen::VectorXd>& samples,
               double max_step, double* min_distance, std::string* reason);
 
