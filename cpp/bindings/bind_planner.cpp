@@ -100,7 +100,11 @@ void bind_planner(py::module_& m) {
       .def_readwrite("position_gain", &JointLimitsOptions::position_gain,
                      "Fraction of the remaining range one step may use [-].")
       .def_readwrite("position_margin", &JointLimitsOptions::position_margin,
-                     "Distance kept from the position limits [rad or m].");
+                     "Distance kept from the position limits [rad or m].")
+      .def_readwrite("max_acceleration", &JointLimitsOptions::max_acceleration,
+                     "Arm and pivot joint acceleration limit [rad/s^2] (<= 0: none).")
+      .def_readwrite("max_base_acceleration", &JointLimitsOptions::max_base_acceleration,
+                     "Base joint acceleration limit [m/s^2, rad/s^2] (<= 0: none).");
 
   py::class_<PlannerOptions>(m, "PlannerOptions", "Options of the velocity-resolved planner.")
       .def(py::init<>())

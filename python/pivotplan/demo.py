@@ -19,11 +19,14 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--objects", default="A,B,C,D", help="comma-separated objects, in order")
     p.add_argument("--solver", default="", help="QP backend (proxqp, ipopt; default: fastest)")
     p.add_argument("--out", default="results/demo", help="output directory")
+    p.add_argument("--no-sim", action="store_true",
+                   help="skip executing each plan with the grasp controller in the simulator")
 
 
 def run(args: argparse.Namespace) -> int:
     import pivotplan as pp
     from pivotplan.planner import write_trajectories
+    from pivotplan.execute import simulate_plan
     from pivotplan.scene import bundled_scene
 
     scene = (pp.Scene.load(args.scene) if args.scene.endswith((".yaml", ".yml"))
@@ -38,6 +41,7 @@ def run(args: argparse.Namespace) -> int:
     print(f"pivotplan demo: scene {scene.name} ({scene.source}), robot {robot.source}, "
           f"QP backend {planner.solver}")
     plans = []
+    sims: dict[str, dict] = {}
     for name in args.objects.split(","):
         plan = planner.plan_pick_and_place(name)
         plans.append(plan)
@@ -55,9 +59,23 @@ def run(args: argparse.Namespace) -> int:
                                            for p in plan.phases))
             print("  switch events: " + (", ".join(
                 f"{e.t:.2f}s {e.mode.name}" for e in plan.switch_events) or "none"))
+            if not args.no_sim:
+                rep = simulate_plan(plan, robot)
+                sims[name] = rep.summary()
+                held = "DROPPED at %.2f s" % rep.drop_time if rep.dropped else "held"
+                print(f"  executed in the grasp simulator: {held}; max deviation from vertical "
+                      f"while pivoting {rep.max_vertical_error:.3f} rad, from the plan while "
+                      f"holding {rep.max_relative_error:.3f} rad, max slip "
+                      f"{rep.max_slip * 1e3:.1f} mm")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     write_trajectories(out / "trajectories.json", plans)
+    if sims:
+        import json
+        (out / "execution.json").write_text(json.dumps(sims, indent=1))
     n_ok = sum(p.success for p in plans)
-    print(f"\n{n_ok}/{len(plans)} placements planned; trajectories: {out / 'trajectories.json'}")
-    return 0 if n_ok == len(plans) else 1
+    n_drop = sum(s["dropped"] for s in sims.values())
+    print(f"\n{n_ok}/{len(plans)} placements planned"
+          + (f", {len(sims) - n_drop}/{len(sims)} held in simulation" if sims else "")
+          + f"; trajectories: {out / 'trajectories.json'}")
+    return 0 if n_ok == len(plans) and n_drop == 0 else 1

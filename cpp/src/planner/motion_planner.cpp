@@ -226,7 +226,7 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
     if (pivot_task) I.builder.addTask(*pivot_task, ctx);
     I.builder.addDamping(options_.damping, I.cost);
     QpProblem& qp = I.builder.problem();
-    jointVelocityBounds(ctx, options_.limits, Eigen::VectorXi(), qp.lb, qp.ub);
+    jointVelocityBounds(ctx, options_.limits, Eigen::VectorXi(), qp.lb, qp.ub, I.qd);
     int used_pairs = 0;
     for (const DistancePair& p : I.pairs) {
       if (ignored(p)) continue;

@@ -18,11 +18,19 @@ struct JointLimitsOptions {
   double velocity_scale = 1.0;  ///< Fraction of the URDF velocity limits [-].
   double position_gain = 0.5;   ///< Fraction of the remaining range one step may use [-].
   double position_margin = 1e-3;  ///< Distance kept from the position limits [rad or m].
+  /// Acceleration limits, as bounds around the previous step's velocity: |qd - qd_prev| <=
+  /// a dt. Arm (and pivot) joints [rad/s^2]; <= 0 or inf disables.
+  double max_acceleration = 3.0;
+  /// Base joints (names starting "odom_") [m/s^2 or rad/s^2].
+  double max_base_acceleration = 1.0;
 };
 
 /// Fills lb, ub (size dof). `locked` (size dof or empty): nonzero entries are locked.
+/// `qd_prev` (size dof or empty): the previous step's velocity, for the acceleration limits
+/// (empty: none). Position bounds win where the two disagree (the joint brakes harder).
 void jointVelocityBounds(const StepContext& ctx, const JointLimitsOptions& options,
                          const Eigen::VectorXi& locked, Eigen::Ref<Eigen::VectorXd> lb,
-                         Eigen::Ref<Eigen::VectorXd> ub);
+                         Eigen::Ref<Eigen::VectorXd> ub,
+                         const Eigen::VectorXd& qd_prev = Eigen::VectorXd());
 
 }  // namespace pivotplan

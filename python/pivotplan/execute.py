@@ -1,0 +1,106 @@
+"""Closing the loop offline: a planned pick-and-place executed by the grasp controller in the
+object-in-fingers simulator.
+
+The held part of the plan (grasp to release) drives the simulator through the tool frame's
+poses (forward kinematics of the planned robot joints, interpolated by cubic Hermite splines
+so that accelerations stay bounded); the plan's modality-switch events command the controller
+(slipping avoidance <-> gripper pivoting). The report says whether the object stayed in the
+fingers and how far it turned from where the plan wanted it.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass
+class ExecutionReport:
+    dropped: bool
+    drop_time: float             # [s] from the grasp, nan if not dropped
+    max_vertical_error: float    # [rad] object axis from the vertical while pivoting
+    max_relative_error: float    # [rad] object turn relative to the fingers while holding
+    max_slip: float              # [m] translational slip
+    duration: float              # [s] simulated
+    log: dict                    # the simulator's log (arrays at the sensor rate)
+
+    def summary(self) -> dict:
+        return {"dropped": self.dropped, "drop_time_s": self.drop_time,
+                "max_vertical_error_rad": self.max_vertical_error,
+                "max_relative_error_rad": self.max_relative_error,
+                "max_slip_m": self.max_slip, "duration_s": self.duration}
+
+
+def _hermite(t: np.ndarray, q: np.ndarray, ts: np.ndarray) -> np.ndarray:
+    """Cubic Hermite interpolation of q (N x n) at times ts, tangents by central differences."""
+    dq = np.gradient(q, t, axis=0)
+    k = np.clip(np.searchsorted(t, ts, side="right") - 1, 0, len(t) - 2)
+    h = t[k + 1] - t[k]
+    s = ((ts - t[k]) / h)[:, None]
+    h00, h10 = 2 * s**3 - 3 * s**2 + 1, s**3 - 2 * s**2 + s
+    h01, h11 = -2 * s**3 + 3 * s**2, s**3 - s**2
+    return h00 * q[k] + h10 * h[:, None] * dq[k] + h01 * q[k + 1] + h11 * h[:, None] * dq[k + 1]
+
+
+def simulate_plan(plan, robot=None, config=None, rate: float = 200.0, settle: float = 1.0,
+                  seed: int = 1, dynamic: bool = False,
+                  min_mode_duration: float = 0.3) -> ExecutionReport:
+    """Run the held part of `plan` (a successful PickAndPlacePlan) in the GraspSim.
+
+    robot: the RobotModel the plan was made for (default robot if None); config: a
+    grasping.GripperConfig (the bundled gripper if None); rate: tool-pose sampling [Hz];
+    settle: time [s] the grasp settles before the motion starts; dynamic: slipping avoidance
+    with the dynamic (Kalman) part."""
+    from . import RobotModel, _core
+    from .grasping import GripperConfig
+    from .knowledge import KnowledgeBase
+
+    if not plan.success:
+        raise ValueError("simulate_plan: the plan failed, there is nothing to execute")
+    robot = robot or RobotModel.default()
+    config = config or GripperConfig.default()
+    obj = KnowledgeBase.default()[plan.object]
+    tr = plan.trajectory
+    phases = {p["name"]: p for p in tr.phases}
+    t0, t1 = phases["grasp"]["t_end"], phases["release"]["t_start"]
+    n = robot.robot_dof
+    sel = (tr.t >= t0 - 1e-9) & (tr.t <= t1 + 1e-9)
+    t, q = tr.t[sel], tr.q[sel]
+    ts = np.arange(t[0], t[-1], 1.0 / rate)
+    qs = _hermite(t, q, ts)
+    poses = [robot.forward_kinematics(qi[:n], robot.tip) for qi in qs]
+    # A still grasp of `settle` seconds before the motion, then the plan.
+    pre = np.arange(0.0, settle, 1.0 / rate)
+    times = list(pre) + list(ts - t0 + settle)
+    X = [poses[0]] * len(pre) + poses
+    motion = _core.ToolMotion(times, X)
+    pivot0 = float(q[0, tr.column("pivot_joint")])
+    sa = "slip_avoidance_dynamic" if dynamic else "slip_avoidance"
+    force = config.controller["grasp_force"]
+    events = [(0.0, "grasp", force), (0.5 * settle, sa, 0.0)]
+    from .planner import modality_switch
+    for e in modality_switch(tr, min_duration=min_mode_duration):
+        te = max(e.t - t0, 0.0) + settle
+        events.append((te, "pivot" if e.mode.name == "GripperPivoting" else sa, 0.0))
+    sim = config.make_sim(obj, seed=seed)
+    ctrl = config.make_controller(obj)
+    duration = times[-1]
+    log = sim.run(ctrl, motion, events, duration, pivot0, force)
+    # What the plan wanted: the object hanging (pivoting) or still relative to the fingers.
+    planned_pivot = np.interp(log["t"] - settle + t0, tr.t, tr.q[:, tr.column("pivot_joint")])
+    gp = np.zeros(len(log["t"]), bool)
+    mode_t = [(te, cmd) for te, cmd, _ in events[1:]]
+    for i, (te, cmd) in enumerate(mode_t):
+        end = mode_t[i + 1][0] if i + 1 < len(mode_t) else np.inf
+        if cmd == "pivot":
+            gp |= (log["t"] >= te) & (log["t"] < end)
+    moving = log["t"] >= settle
+    vert = np.abs(log["theta_vertical"][gp & moving])
+    rel = np.abs(log["theta"] - planned_pivot)[~gp & moving]
+    return ExecutionReport(
+        dropped=bool(log["dropped"]),
+        drop_time=float(log["drop_time"]) - settle if log["dropped"] else float("nan"),
+        max_vertical_error=float(vert.max()) if vert.size else 0.0,
+        max_relative_error=float(rel.max()) if rel.size else 0.0,
+        max_slip=float(np.abs(log["slip"]).max()) if len(log["slip"]) else 0.0,
+        duration=float(duration), log=log)
