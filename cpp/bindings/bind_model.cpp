@@ -27,7 +27,9 @@ Eigen::VectorXd checkedQ(const PyRobotModel& self, const Eigen::VectorXd& q) {
 }  // namespace
 
 void bind_model(py::module_& m) {
-  py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  auto input_error = py::register_exception<InputError>(m, "InputError", PyExc_ValueError);
+  input_error.attr("__doc__") =
+      "Bad input (a file, field, link, index or value); the message names it. A ValueError.";
 
   py::enum_<Shape::Type>(m, "ShapeType", "Kind of collision shape.")
       .value("Box", Shape::Type::Box)

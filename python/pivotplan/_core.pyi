@@ -1,0 +1,2132 @@
+"""
+pivotplan C++ core (private; import pivotplan instead)
+"""
+from __future__ import annotations
+import collections.abc
+import numpy
+import numpy.typing
+import typing
+__all__: list[str] = ['AllowedCollisionMatrix', 'CartesianGains', 'CollisionGeometry', 'CollisionWorld', 'ControlStatus', 'DistancePair', 'FingerCombination', 'GraspMode', 'GraspObject', 'GraspSim', 'GraspSimParams', 'GripperCommand', 'GripperModelParams', 'InputError', 'JointLimitsOptions', 'LimitSurface', 'Modality', 'ModalitySwitchOptions', 'MotionPlanner', 'MotionResult', 'MotionSummary', 'PadParams', 'Phase', 'PickAndPlaceResult', 'PlanStatus', 'PlannerOptions', 'RobotModel', 'Shape', 'ShapeType', 'SlipController', 'SlipControllerParams', 'SlipObserverParams', 'StepTimings', 'SwitchEvent', 'SwitchRuntime', 'SwitchRuntimeOptions', 'SwitchRuntimeOutput', 'SwitchRuntimeStatus', 'TactileSensorParams', 'ToolMotion', 'Trajectory', 'approach_angle', 'derive_switch_events', 'grasp_frame', 'version']
+class InputError(ValueError):
+    pass
+class ShapeType:
+    """
+    Kind of collision shape.
+    
+    Members:
+    
+      Box
+    
+      Cylinder
+    
+      Sphere
+    
+      Capsule
+    
+      Mesh
+    """
+    Box: typing.ClassVar[ShapeType]
+    Capsule: typing.ClassVar[ShapeType]
+    Cylinder: typing.ClassVar[ShapeType]
+    Mesh: typing.ClassVar[ShapeType]
+    Sphere: typing.ClassVar[ShapeType]
+    __members__: typing.ClassVar[dict[str, ShapeType]]
+    @typing.overload
+    def __eq__(self, other: ShapeType) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: ShapeType) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class Shape:
+    """
+    A collision shape in its own frame S (box centred, cylinder and capsule along z_S). Lengths in metres.
+    """
+    @staticmethod
+    def box(sx: typing.SupportsFloat | typing.SupportsIndex, sy: typing.SupportsFloat | typing.SupportsIndex, sz: typing.SupportsFloat | typing.SupportsIndex) -> Shape:
+        """
+        Box with edge lengths sx, sy, sz [m].
+        """
+    @staticmethod
+    def capsule(radius: typing.SupportsFloat | typing.SupportsIndex, length: typing.SupportsFloat | typing.SupportsIndex) -> Shape:
+        """
+        Capsule: radius [m], length of the segment along z [m].
+        """
+    @staticmethod
+    def cylinder(radius: typing.SupportsFloat | typing.SupportsIndex, length: typing.SupportsFloat | typing.SupportsIndex) -> Shape:
+        """
+        Cylinder of radius [m] and length [m] along z.
+        """
+    @staticmethod
+    def mesh(path: str, scale: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ...) -> Shape:
+        """
+        Mesh file (STL, OBJ, DAE).
+        """
+    @staticmethod
+    def sphere(radius: typing.SupportsFloat | typing.SupportsIndex) -> Shape:
+        """
+        Sphere of radius [m].
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def length(self) -> float:
+        """
+        Length along z [m].
+        """
+    @property
+    def mesh_path(self) -> str:
+        """
+        Mesh file path.
+        """
+    @property
+    def radius(self) -> float:
+        """
+        Radius [m].
+        """
+    @property
+    def scale(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Mesh scale per axis.
+        """
+    @property
+    def size(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Box edge lengths [m].
+        """
+    @property
+    def type(self) -> ShapeType:
+        """
+        ShapeType.
+        """
+class CollisionGeometry:
+    """
+    A shape fixed on a body: X_BS is its pose in the body frame.
+    """
+    @property
+    def X_BS(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        Pose of the shape in the body frame (4x4).
+        """
+    @property
+    def body(self) -> int:
+        """
+        Body index.
+        """
+    @property
+    def name(self) -> str:
+        """
+        '<link>/<k>' or the object's name.
+        """
+    @property
+    def shape(self) -> Shape:
+        """
+        The Shape.
+        """
+class RobotModel:
+    """
+    Whole-body kinematic model: URDF -> KDL chain root..tip, plus the virtual pivot joint while an object is attached.
+    """
+    @staticmethod
+    def _load_default(urdf_path: str) -> RobotModel:
+        """
+        Load the bundled robot from its URDF path (use default()).
+        """
+    @staticmethod
+    def default() -> RobotModel:
+        """
+        The bundled Donbot-like robot: base x, y, yaw + UR5 + WSG-50-like gripper (9 dofs).
+        """
+    @staticmethod
+    def from_urdf(path: str, root: str, tip: str, finger_joints: collections.abc.Sequence[str] = [], max_gripper_opening: typing.SupportsFloat | typing.SupportsIndex = 0.11, pivot_axis: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] = ..., pivot_velocity_limit: typing.SupportsFloat | typing.SupportsIndex = 1.0) -> RobotModel:
+        """
+        Load a URDF file and extract the chain root..tip. finger_joints are prismatic joints off the chain frozen at half the gripper opening [m]; pivot_axis is the closing axis in the tip frame; pivot_velocity_limit in rad/s. Raises ValueError naming the file, link or joint on bad input.
+        """
+    def __copy__(self) -> RobotModel:
+        """
+        copy()
+        """
+    def attach_object(self, mass: typing.SupportsFloat | typing.SupportsIndex, cog: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], shape: Shape, X_OS: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"] | None = None, width: typing.SupportsFloat | typing.SupportsIndex = 0.0, name: str = 'object') -> None:
+        """
+        Attach a grasped object through the pivot joint: mass [kg], cog = CoG offset from the grasp point in the object frame O [m], shape with pose X_OS in O (default identity), width between the pads when grasped [m] (0: keep the opening). The pivot joint 'pivot_joint' becomes the last dof.
+        """
+    def copy(self) -> RobotModel:
+        """
+        An independent copy of the model (attached object and opening included).
+        """
+    def detach_object(self) -> None:
+        """
+        Remove the attached object and the pivot joint.
+        """
+    def forward_kinematics(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], frame: str) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        Pose X_WF of a frame in the root frame W (4x4) for q [rad, m].
+        """
+    def frame_parent(self, frame: str) -> str:
+        """
+        The parent frame of a frame ('' for the root).
+        """
+    def frame_poses(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> dict:
+        """
+        Poses of all frames in W: dict name -> 4x4.
+        """
+    def jacobian(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], frame: str, point: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"] | None = None) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[6, n]"]:
+        """
+        Geometric Jacobian (6 x dof) of a point fixed on the frame, given in the frame's coordinates [m] (default its origin). Rows: linear velocity x y z [m/s], angular velocity x y z [rad/s], both in W.
+        """
+    @property
+    def collision_geometries(self) -> list[CollisionGeometry]:
+        """
+        Collision geometry of the links and of the attached object.
+        """
+    @property
+    def dof(self) -> int:
+        """
+        Number of degrees of freedom (pivot joint included while held).
+        """
+    @property
+    def frames(self) -> list[str]:
+        """
+        Names of all frames (links, and the object while attached), parents first.
+        """
+    @property
+    def gripper_opening(self) -> float:
+        """
+        Distance between the finger pads [m] (the fingers are frozen at half of it).
+        """
+    @gripper_opening.setter
+    def gripper_opening(self, arg1: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def has_object(self) -> bool:
+        """
+        True while an object is attached.
+        """
+    @property
+    def joint_names(self) -> list[str]:
+        """
+        Names of the dofs in q order.
+        """
+    @property
+    def joint_types(self) -> list[str]:
+        """
+        Types of the dofs: 'revolute', 'continuous' or 'prismatic'.
+        """
+    @property
+    def lower(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Lower position limits [rad or m]; -inf for continuous joints.
+        """
+    @property
+    def object_cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        CoG offset from the grasp point in O [m] (ValueError if none).
+        """
+    @property
+    def object_mass(self) -> float:
+        """
+        Mass of the attached object [kg] (ValueError if none).
+        """
+    @property
+    def pivot_index(self) -> int:
+        """
+        Index of the pivot joint in q, -1 when no object is attached.
+        """
+    @property
+    def robot_dof(self) -> int:
+        """
+        Number of robot dofs (the pivot joint excluded).
+        """
+    @property
+    def root(self) -> str:
+        """
+        Root frame W.
+        """
+    @property
+    def source(self) -> str:
+        """
+        The URDF file the model came from.
+        """
+    @property
+    def tip(self) -> str:
+        """
+        Tip frame T (the tool frame between the fingertips).
+        """
+    @property
+    def upper(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Upper position limits [rad or m]; +inf for continuous joints.
+        """
+    @property
+    def velocity_limits(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Velocity limits [rad/s or m/s].
+        """
+class DistancePair:
+    """
+    A pair of geometries closer than the influence distance. distance [m] signed (< 0: penetration depth); p_WA, p_WB witness points in the world [m]; n_W unit normal from A to B, so that d(distance)/dt = n_W . (v_B - v_A).
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def a(self) -> int:
+        """
+        Geometry index of A (a robot or object geometry).
+        """
+    @property
+    def b(self) -> int:
+        """
+        Geometry index of B (robot or environment).
+        """
+    @property
+    def body_a(self) -> int:
+        """
+        Body index of A.
+        """
+    @property
+    def body_b(self) -> int:
+        """
+        Body index of B, -1 for the environment.
+        """
+    @property
+    def distance(self) -> float:
+        """
+        Signed distance [m]: > 0 separation, < 0 minus the penetration depth.
+        """
+    @property
+    def n_W(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Unit normal from A to B in the world.
+        """
+    @property
+    def p_WA(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Witness point on A in the world [m].
+        """
+    @property
+    def p_WB(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Witness point on B in the world [m].
+        """
+class AllowedCollisionMatrix:
+    """
+    Body pairs excluded from collision checking, each with a reason ('adjacent', 'never', 'always', 'object', 'user', 'disallowed').
+    """
+    __hash__: typing.ClassVar[None] = None
+    @staticmethod
+    def compute(model: RobotModel, samples: typing.SupportsInt | typing.SupportsIndex = 2000, seed: typing.SupportsInt | typing.SupportsIndex = 1, always_fraction: typing.SupportsFloat | typing.SupportsIndex = 1.0, object_touch_tolerance: typing.SupportsFloat | typing.SupportsIndex = 0.002) -> AllowedCollisionMatrix:
+        """
+        Compute the matrix of a robot: adjacent bodies (rigid groups and the groups one joint connects), pairs that never collide / collide in at least always_fraction of `samples` random configurations (deterministic for a seed), and with an object attached the bodies within object_touch_tolerance [m] of it.
+        """
+    @staticmethod
+    def from_string(text: str, source: str = '<string>') -> AllowedCollisionMatrix:
+        """
+        Parse to_string()'s text; ValueError names `source` and the line.
+        """
+    @staticmethod
+    def load(path: str) -> AllowedCollisionMatrix:
+        """
+        Read a file written by save().
+        """
+    def __eq__(self, other: AllowedCollisionMatrix) -> bool:
+        """
+        Same entries.
+        """
+    def __init__(self) -> None:
+        """
+        An empty matrix: every pair is checked.
+        """
+    def __len__(self) -> int:
+        """
+        Number of entries.
+        """
+    def allow(self, a: str, b: str) -> None:
+        """
+        Allow a pair of bodies (by name): it is not checked.
+        """
+    def disallow(self, a: str, b: str) -> None:
+        """
+        Force a pair of bodies to be checked, overriding any rule.
+        """
+    def entries(self) -> list:
+        """
+        All entries as (body_a, body_b, reason) tuples, sorted.
+        """
+    def is_allowed(self, a: str, b: str) -> bool:
+        """
+        True if the pair of bodies is not checked.
+        """
+    def reason(self, a: str, b: str) -> typing.Any:
+        """
+        The pair's reason string, or None if it has no entry.
+        """
+    def save(self, path: str) -> None:
+        """
+        Write the YAML text to a file.
+        """
+    def to_string(self) -> str:
+        """
+        The matrix as YAML text (see from_string).
+        """
+class CollisionWorld:
+    """
+    FCL collision world of a RobotModel (its links and attached object) and static environment objects. Build a new one after attaching or detaching an object.
+    """
+    def __init__(self, model: RobotModel, acm: AllowedCollisionMatrix | None = None, mesh_mode: str = 'auto', allow_object_contacts: bool = True, distance_tolerance: typing.SupportsFloat | typing.SupportsIndex = 1e-09) -> None:
+        """
+        model: the RobotModel; acm: an AllowedCollisionMatrix (None: check every pair); mesh_mode 'auto' (convex pieces where convex, else BVH) or 'bvh'; allow_object_contacts: also allow the attached object against the bodies touching it; distance_tolerance: GJK termination [m].
+        """
+    def add_environment_object(self, name: str, shape: Shape, X_WS: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"]) -> int:
+        """
+        Add a static object: a Shape at pose X_WS (4x4, metres). Returns its geometry index.
+        """
+    def any_collision(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], margin: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> bool:
+        """
+        True if a relevant pair is closer than margin [m] at q (0: penetrating or touching).
+        """
+    def clear_environment(self) -> None:
+        """
+        Remove all environment objects.
+        """
+    def distances(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], influence_distance: typing.SupportsFloat | typing.SupportsIndex) -> list[DistancePair]:
+        """
+        All relevant pairs closer than influence_distance [m] at configuration q [rad, m], as a list of DistancePair sorted by (a, b).
+        """
+    def geometry_body(self, g: typing.SupportsInt | typing.SupportsIndex) -> str:
+        """
+        Body (frame) name of a geometry, '' for an environment object.
+        """
+    def geometry_index(self, name: str) -> int:
+        """
+        Index of a geometry by name (ValueError if unknown).
+        """
+    def geometry_pose(self, g: typing.SupportsInt | typing.SupportsIndex) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+        """
+        World pose (4x4, metres) of a geometry at the last query.
+        """
+    def is_pair_checked(self, a: typing.SupportsInt | typing.SupportsIndex, b: typing.SupportsInt | typing.SupportsIndex) -> bool:
+        """
+        True if distances() considers the pair (a: robot geometry).
+        """
+    def min_distance(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> DistancePair:
+        """
+        The closest relevant pair at q (exact; distance = inf and a = -1 if none).
+        """
+    def pair_distance(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], a: typing.SupportsInt | typing.SupportsIndex, b: typing.SupportsInt | typing.SupportsIndex) -> DistancePair:
+        """
+        Distance of one pair of geometries at q regardless of the matrix (a: robot geometry).
+        """
+    @property
+    def acm(self) -> AllowedCollisionMatrix:
+        """
+        The AllowedCollisionMatrix in use (a copy).
+        """
+    @property
+    def geometry_names(self) -> list[str]:
+        """
+        Names of all geometries by index.
+        """
+    @property
+    def num_geometries(self) -> int:
+        """
+        Number of geometries (robot first, then environment).
+        """
+    @property
+    def num_robot_geometries(self) -> int:
+        """
+        Number of robot and object geometries.
+        """
+class PlanStatus:
+    """
+    Outcome of a plan.
+    
+    Members:
+    
+      Success
+    
+      Infeasible
+    
+      Stuck
+    
+      MaxSteps
+    
+      SolverError
+    
+      InvalidInput
+    
+      VerificationFailed
+    """
+    Infeasible: typing.ClassVar[PlanStatus]
+    InvalidInput: typing.ClassVar[PlanStatus]
+    MaxSteps: typing.ClassVar[PlanStatus]
+    SolverError: typing.ClassVar[PlanStatus]
+    Stuck: typing.ClassVar[PlanStatus]
+    Success: typing.ClassVar[PlanStatus]
+    VerificationFailed: typing.ClassVar[PlanStatus]
+    __members__: typing.ClassVar[dict[str, PlanStatus]]
+    @typing.overload
+    def __eq__(self, other: PlanStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: PlanStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class GripperCommand:
+    """
+    What the gripper does at a phase start.
+    
+    Members:
+    
+      None_
+    
+      Open
+    
+      Close
+    
+      Release
+    """
+    Close: typing.ClassVar[GripperCommand]
+    None_: typing.ClassVar[GripperCommand]
+    Open: typing.ClassVar[GripperCommand]
+    Release: typing.ClassVar[GripperCommand]
+    __members__: typing.ClassVar[dict[str, GripperCommand]]
+    @typing.overload
+    def __eq__(self, other: GripperCommand) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: GripperCommand) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class CartesianGains:
+    """
+    Gain, caps and tolerances of Cartesian goals.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def angle_tolerance(self) -> float:
+        """
+        [rad]
+        """
+    @angle_tolerance.setter
+    def angle_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gain(self) -> float:
+        """
+        Error -> velocity gain [1/s].
+        """
+    @gain.setter
+    def gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_angular_velocity(self) -> float:
+        """
+        [rad/s]
+        """
+    @max_angular_velocity.setter
+    def max_angular_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_linear_velocity(self) -> float:
+        """
+        [m/s]
+        """
+    @max_linear_velocity.setter
+    def max_linear_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def position_tolerance(self) -> float:
+        """
+        [m]
+        """
+    @position_tolerance.setter
+    def position_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class JointLimitsOptions:
+    """
+    Joint limits as velocity bounds.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def max_acceleration(self) -> float:
+        """
+        Arm and pivot joint acceleration limit [rad/s^2] (<= 0: none).
+        """
+    @max_acceleration.setter
+    def max_acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_base_acceleration(self) -> float:
+        """
+        Base joint acceleration limit [m/s^2, rad/s^2] (<= 0: none).
+        """
+    @max_base_acceleration.setter
+    def max_base_acceleration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def position_gain(self) -> float:
+        """
+        Fraction of the remaining range one step may use [-].
+        """
+    @position_gain.setter
+    def position_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def position_margin(self) -> float:
+        """
+        Distance kept from the position limits [rad or m].
+        """
+    @position_margin.setter
+    def position_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def velocity_scale(self) -> float:
+        """
+        Fraction of the URDF velocity limits [-].
+        """
+    @velocity_scale.setter
+    def velocity_scale(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class PlannerOptions:
+    """
+    Options of the velocity-resolved planner.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def acm_samples(self) -> int:
+        """
+        Random samples for the allowed-collision matrix.
+        """
+    @acm_samples.setter
+    def acm_samples(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def base_cost(self) -> float:
+        """
+        Regularization cost of the base joints relative to the arm [-].
+        """
+    @base_cost.setter
+    def base_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def collisions(self) -> bool:
+        """
+        Collision avoidance on.
+        """
+    @collisions.setter
+    def collisions(self, arg0: bool) -> None:
+        ...
+    @property
+    def damper_gain(self) -> float:
+        """
+        Fraction of (d - margin) one step may close [-].
+        """
+    @damper_gain.setter
+    def damper_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def damping(self) -> float:
+        """
+        Regularization of qd [-].
+        """
+    @damping.setter
+    def damping(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        Step length [s].
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gains(self) -> CartesianGains:
+        """
+        CartesianGains.
+        """
+    @gains.setter
+    def gains(self, arg0: CartesianGains) -> None:
+        ...
+    @property
+    def goal_weight(self) -> float:
+        """
+        Weight of the goals [-].
+        """
+    @goal_weight.setter
+    def goal_weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def influence_distance(self) -> float:
+        """
+        Pairs closer than this get a damper row [m].
+        """
+    @influence_distance.setter
+    def influence_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def limits(self) -> JointLimitsOptions:
+        """
+        JointLimitsOptions.
+        """
+    @limits.setter
+    def limits(self, arg0: JointLimitsOptions) -> None:
+        ...
+    @property
+    def max_steps(self) -> int:
+        """
+        Step budget per motion.
+        """
+    @max_steps.setter
+    def max_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def object_margin(self) -> float:
+        """
+        Distance kept by the held object from the environment [m].
+        """
+    @object_margin.setter
+    def object_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pivot_cost(self) -> float:
+        """
+        Regularization cost of the pivot joint [-].
+        """
+    @pivot_cost.setter
+    def pivot_cost(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pivot_weight(self) -> float:
+        """
+        Weight of the pivot verticality constraint [-].
+        """
+    @pivot_weight.setter
+    def pivot_weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def security_margin(self) -> float:
+        """
+        Distance kept by the robot links [m].
+        """
+    @security_margin.setter
+    def security_margin(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def solver(self) -> str:
+        """
+        QP backend name ('' = default).
+        """
+    @solver.setter
+    def solver(self, arg0: str) -> None:
+        ...
+    @property
+    def stuck_steps(self) -> int:
+        """
+        Steps below stuck_velocity that count as stuck.
+        """
+    @stuck_steps.setter
+    def stuck_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stuck_velocity(self) -> float:
+        """
+        [rad/s or m/s] infinity norm.
+        """
+    @stuck_velocity.setter
+    def stuck_velocity(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class Phase:
+    """
+    A named interval of a trajectory with its gripper command.
+    """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def gripper(self) -> GripperCommand:
+        """
+        GripperCommand sent at t_start.
+        """
+    @property
+    def gripper_width(self) -> float:
+        """
+        Target opening [m].
+        """
+    @property
+    def holding(self) -> bool:
+        """
+        True while the object is held.
+        """
+    @property
+    def name(self) -> str:
+        """
+        Phase name.
+        """
+    @property
+    def t_end(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def t_start(self) -> float:
+        """
+        [s]
+        """
+class Trajectory:
+    """
+    Whole-body joint trajectory: samples t, q, qd.
+    """
+    def __init__(self) -> None:
+        ...
+    def __len__(self) -> int:
+        """
+        Number of samples.
+        """
+    @property
+    def joint_names(self) -> list[str]:
+        """
+        Joint names (columns).
+        """
+    @property
+    def phases(self) -> list[Phase]:
+        """
+        Named phases.
+        """
+    @property
+    def q(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Positions (samples x joints).
+        """
+    @property
+    def qd(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, n]"]:
+        """
+        Velocities (samples x joints).
+        """
+    @property
+    def t(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]:
+        """
+        Sample times [s].
+        """
+class MotionResult:
+    """
+    Outcome of one planned motion.
+    """
+    @property
+    def final_error(self) -> float:
+        """
+        Largest goal error [m or rad].
+        """
+    @property
+    def max_verticality_error(self) -> float:
+        """
+        Largest pivot angle error while held [rad].
+        """
+    @property
+    def min_distance(self) -> float:
+        """
+        Smallest distance seen [m].
+        """
+    @property
+    def reason(self) -> str:
+        """
+        Why it failed ('' on success).
+        """
+    @property
+    def status(self) -> PlanStatus:
+        """
+        PlanStatus.
+        """
+    @property
+    def steps(self) -> int:
+        """
+        Steps taken.
+        """
+    @property
+    def success(self) -> bool:
+        """
+        True on success.
+        """
+class MotionSummary:
+    """
+    One motion of a pick-and-place plan.
+    """
+    @property
+    def final_error(self) -> float:
+        """
+        [m or rad]
+        """
+    @property
+    def min_distance(self) -> float:
+        """
+        [m]
+        """
+    @property
+    def name(self) -> str:
+        """
+        Motion name.
+        """
+    @property
+    def status(self) -> PlanStatus:
+        """
+        PlanStatus.
+        """
+    @property
+    def steps(self) -> int:
+        """
+        Steps taken.
+        """
+class StepTimings:
+    """
+    Time spent per part of the steps [us], summed.
+    """
+    @property
+    def build_us(self) -> float:
+        """
+        [us]
+        """
+    @property
+    def distances_us(self) -> float:
+        """
+        [us]
+        """
+    @property
+    def kinematics_us(self) -> float:
+        """
+        [us]
+        """
+    @property
+    def pairs(self) -> int:
+        """
+        Distance pairs used, summed over steps.
+        """
+    @property
+    def rows(self) -> int:
+        """
+        Inequality rows, summed over steps.
+        """
+    @property
+    def solve_us(self) -> float:
+        """
+        [us]
+        """
+    @property
+    def steps(self) -> int:
+        """
+        Steps.
+        """
+class PickAndPlaceResult:
+    """
+    Outcome of plan_pick_and_place.
+    """
+    @property
+    def goal_angle(self) -> float:
+        """
+        alpha_g [rad].
+        """
+    @property
+    def max_verticality_error(self) -> float:
+        """
+        Largest pivot angle error while held [rad].
+        """
+    @property
+    def min_distance(self) -> float:
+        """
+        Smallest verified distance [m].
+        """
+    @property
+    def motions(self) -> list[MotionSummary]:
+        """
+        MotionSummary per motion.
+        """
+    @property
+    def planning_time(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def reason(self) -> str:
+        """
+        Why it failed ('' on success).
+        """
+    @property
+    def start_angle(self) -> float:
+        """
+        alpha_s [rad].
+        """
+    @property
+    def status(self) -> PlanStatus:
+        """
+        PlanStatus.
+        """
+    @property
+    def success(self) -> bool:
+        """
+        True on success.
+        """
+    @property
+    def timings(self) -> StepTimings:
+        """
+        StepTimings.
+        """
+    @property
+    def trajectory(self) -> Trajectory:
+        """
+        Trajectory with phases.
+        """
+    @property
+    def verification_time(self) -> float:
+        """
+        [s]
+        """
+class MotionPlanner:
+    """
+    Velocity-resolved whole-body planner over a static environment.
+    """
+    def __init__(self, model: RobotModel, environment: list, options: PlannerOptions = ...) -> None:
+        """
+        model: RobotModel (copied); environment: list of (name, Shape, X_WS 4x4).
+        """
+    def attach_object(self, model: RobotModel) -> None:
+        """
+        Replace the planner's model (e.g. with an object attached).
+        """
+    def minimum_distance(self, q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> tuple[float, str]:
+        """
+        Smallest signed distance [m] over the checked pairs at q, and the pair.
+        """
+    def plan(self, goals: list, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], pivot_vertical: bool = True, lock_pivot: bool = False, ignore: collections.abc.Sequence[str] = []) -> tuple[MotionResult, Trajectory, StepTimings]:
+        """
+        Plan one motion from q0 to the goals (dicts with 'kind' position/orientation/axis/joint; see pivotplan.goals). Returns (MotionResult, Trajectory, StepTimings).
+        """
+    def plan_pick_and_place(self, object_model: RobotModel, object_name: str, p_WPick: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], forward_pick: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], p_WPlace: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], forward_place: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], start_angle: typing.SupportsFloat | typing.SupportsIndex | None, goal_angle: typing.SupportsFloat | typing.SupportsIndex | None, lock_pivot: bool, pick_support: str, place_support: str, q0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> PickAndPlaceResult:
+        """
+        Low-level pick and place (use pivotplan.Planner.plan_pick_and_place). object_model: a RobotModel with the object attached (its object is what is carried).
+        """
+    def set_solver(self, name: str) -> None:
+        """
+        Switch the QP backend ('proxqp', 'ipopt').
+        """
+    @property
+    def environment(self) -> list:
+        """
+        The environment: list of (name, Shape, X_WS).
+        """
+    @environment.setter
+    def environment(self, arg1: list) -> None:
+        ...
+    @property
+    def joint_names(self) -> list[str]:
+        """
+        Joint names of the planner's model.
+        """
+    @property
+    def options(self) -> PlannerOptions:
+        """
+        PlannerOptions.
+        """
+    @property
+    def solver_name(self) -> str:
+        """
+        Name of the QP backend in use.
+        """
+class Modality:
+    """
+    Grasp control modality: slipping avoidance or gripper pivoting.
+    
+    Members:
+    
+      SlippingAvoidance
+    
+      GripperPivoting
+    """
+    GripperPivoting: typing.ClassVar[Modality]
+    SlippingAvoidance: typing.ClassVar[Modality]
+    __members__: typing.ClassVar[dict[str, Modality]]
+    @typing.overload
+    def __eq__(self, other: Modality) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: Modality) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SwitchEvent:
+    """
+    Switch to `mode` at time t [s] (planned sample index).
+    """
+    def __init__(self, t: typing.SupportsFloat | typing.SupportsIndex, mode: Modality, sample: typing.SupportsInt | typing.SupportsIndex) -> None:
+        """
+        An event at t [s].
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def mode(self) -> Modality:
+        """
+        Modality from t on.
+        """
+    @property
+    def sample(self) -> int:
+        """
+        Index of the planned sample.
+        """
+    @property
+    def t(self) -> float:
+        """
+        [s]
+        """
+class ModalitySwitchOptions:
+    """
+    Options of the modality switch.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def min_duration(self) -> float:
+        """
+        Segments shorter than this [s] merge into their neighbour.
+        """
+    @min_duration.setter
+    def min_duration(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def threshold(self) -> float:
+        """
+        |pivot velocity| above this [rad/s] means pivoting.
+        """
+    @threshold.setter
+    def threshold(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SwitchRuntimeStatus:
+    """
+    Status of a SwitchRuntime update.
+    
+    Members:
+    
+      Ok
+    
+      Finished
+    
+      BadInput
+    
+      Diverged
+    """
+    BadInput: typing.ClassVar[SwitchRuntimeStatus]
+    Diverged: typing.ClassVar[SwitchRuntimeStatus]
+    Finished: typing.ClassVar[SwitchRuntimeStatus]
+    Ok: typing.ClassVar[SwitchRuntimeStatus]
+    __members__: typing.ClassVar[dict[str, SwitchRuntimeStatus]]
+    @typing.overload
+    def __eq__(self, other: SwitchRuntimeStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: SwitchRuntimeStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SwitchRuntimeOptions:
+    """
+    Options of SwitchRuntime.
+    """
+    def __init__(self) -> None:
+        ...
+    @property
+    def divergence_tolerance(self) -> float:
+        """
+        Distance to the plan that counts as lost [rad or m].
+        """
+    @divergence_tolerance.setter
+    def divergence_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def window(self) -> int:
+        """
+        Planned samples searched ahead of the progress.
+        """
+    @window.setter
+    def window(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+class SwitchRuntimeOutput:
+    """
+    Result of one SwitchRuntime update.
+    """
+    @property
+    def distance(self) -> float:
+        """
+        Distance to it [rad or m].
+        """
+    @property
+    def event(self) -> SwitchEvent:
+        """
+        The event (if fired).
+        """
+    @property
+    def fired(self) -> bool:
+        """
+        True if an event fired.
+        """
+    @property
+    def progress(self) -> int:
+        """
+        Planned sample matched.
+        """
+    @property
+    def status(self) -> SwitchRuntimeStatus:
+        """
+        SwitchRuntimeStatus.
+        """
+class SwitchRuntime:
+    """
+    Fires switch events as the executed joint states reach them.
+    """
+    def __init__(self, planned_q: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"], events: collections.abc.Sequence[SwitchEvent], options: SwitchRuntimeOptions = ...) -> None:
+        """
+        planned_q: samples x joints (the joints heard at run time, no pivot joint).
+        """
+    def reset(self) -> None:
+        """
+        Back to the start of the plan.
+        """
+    def update(self, t: typing.SupportsFloat | typing.SupportsIndex, q: typing.Annotated[numpy.typing.NDArray[numpy.float64], "[m, 1]"]) -> SwitchRuntimeOutput:
+        """
+        Feed one joint-state sample (t [s], q); returns a SwitchRuntimeOutput.
+        """
+    @property
+    def next_event(self) -> int:
+        """
+        Index of the next event to fire.
+        """
+class LimitSurface:
+    """
+    Normalized limit surface of a soft circular pad with pressure (1 - r^k)^(1/k) (Goyal et al. 1991; Costanzo et al. 2018/2019).
+    """
+    @staticmethod
+    def compute_xi(k: typing.SupportsFloat | typing.SupportsIndex, n: typing.SupportsInt | typing.SupportsIndex = 200000) -> float:
+        """
+        xi_nu by radial quadrature [-].
+        """
+    @staticmethod
+    def integrate(k: typing.SupportsFloat | typing.SupportsIndex, c: typing.SupportsFloat | typing.SupportsIndex, n_r: typing.SupportsInt | typing.SupportsIndex = 200, n_phi: typing.SupportsInt | typing.SupportsIndex = 256) -> tuple[float, float]:
+        """
+        Numerical integral: (ft_n, tau_n) for the centre of rotation at c (normalized by the contact radius; inf for translation).
+        """
+    def __init__(self, k: typing.SupportsFloat | typing.SupportsIndex = 4.0, table_size: typing.SupportsInt | typing.SupportsIndex = 257) -> None:
+        """
+        Build the table by numerical integration. k > 0 (inf: uniform pressure).
+        """
+    def at(self, c: typing.SupportsFloat | typing.SupportsIndex) -> tuple[float, float]:
+        """
+        Fast (ft_n, tau_n) for the centre of rotation at c >= 0.
+        """
+    def contains(self, ft_n: typing.SupportsFloat | typing.SupportsIndex, tau_n: typing.SupportsFloat | typing.SupportsIndex) -> bool:
+        """
+        True if the normalized point is inside or on the limit surface.
+        """
+    def force_at(self, tau_n: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Boundary ft_n at normalized torque tau_n [-].
+        """
+    def max_torque(self, fn: typing.SupportsFloat | typing.SupportsIndex, mu: typing.SupportsFloat | typing.SupportsIndex, delta: typing.SupportsFloat | typing.SupportsIndex, gamma: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        tau_max = 2 mu xi delta fn^(1+gamma) [N m]; fn [N], delta [m/N^gamma].
+        """
+    def min_normal_force(self, ft: typing.SupportsFloat | typing.SupportsIndex, tau: typing.SupportsFloat | typing.SupportsIndex, mu: typing.SupportsFloat | typing.SupportsIndex, delta: typing.SupportsFloat | typing.SupportsIndex, gamma: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Minimum normal force [N] keeping ft [N] and tau [N m] inside the limit surface (NaN on bad input).
+        """
+    def torque_at(self, ft_n: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        Boundary tau_n at normalized force ft_n [-].
+        """
+    @property
+    def k(self) -> float:
+        """
+        Pressure exponent [-].
+        """
+    @property
+    def table_size(self) -> int:
+        """
+        Table nodes.
+        """
+    @property
+    def xi(self) -> float:
+        """
+        xi_nu: tau_max = 2 mu xi delta fn^(1+gamma) [-].
+        """
+class PadParams:
+    """
+    Soft pad: contact radius rho = delta fn^gamma, pressure exponent k.
+    """
+    def __init__(self, delta: typing.SupportsFloat | typing.SupportsIndex = 0.005, gamma: typing.SupportsFloat | typing.SupportsIndex = 0.28, k: typing.SupportsFloat | typing.SupportsIndex = 4.0) -> None:
+        """
+        delta [m/N^gamma], gamma [-] in (0, 1), k [-] > 0.
+        """
+    def __repr__(self) -> str:
+        ...
+    @property
+    def delta(self) -> float:
+        """
+        Contact radius coefficient [m/N^gamma].
+        """
+    @delta.setter
+    def delta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gamma(self) -> float:
+        """
+        Contact radius exponent [-].
+        """
+    @gamma.setter
+    def gamma(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def k(self) -> float:
+        """
+        Pressure exponent [-].
+        """
+    @k.setter
+    def k(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SlipObserverParams:
+    """
+    Rotational slip model and EKF noise (SI units).
+    """
+    def __init__(self) -> None:
+        """
+        Defaults.
+        """
+    @property
+    def abs_eps(self) -> float:
+        """
+        |omega| smoothing [rad/s].
+        """
+    @abs_eps.setter
+    def abs_eps(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[2, 1]"]:
+        """
+        CoG offset (y, z) in O [m].
+        """
+    @cog.setter
+    def cog(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[2, 1]"]) -> None:
+        ...
+    @property
+    def inertia(self) -> float:
+        """
+        Inertia about x_T through the grasp point [kg m^2].
+        """
+    @inertia.setter
+    def inertia(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def p0(self) -> float:
+        """
+        Initial covariance.
+        """
+    @p0.setter
+    def p0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def q_omega(self) -> float:
+        """
+        Process noise of omega [rad^2/s^3].
+        """
+    @q_omega.setter
+    def q_omega(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def q_theta(self) -> float:
+        """
+        Process noise of theta [rad^2/s].
+        """
+    @q_theta.setter
+    def q_theta(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def q_z(self) -> float:
+        """
+        Process noise of z [rad^2/s].
+        """
+    @q_z.setter
+    def q_z(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def r_tau(self) -> float:
+        """
+        Measurement variance [N^2 m^2].
+        """
+    @r_tau.setter
+    def r_tau(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sigma0(self) -> float:
+        """
+        LuGre stiffness [N m/rad].
+        """
+    @sigma0.setter
+    def sigma0(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sigma1(self) -> float:
+        """
+        LuGre damping [N m s/rad].
+        """
+    @sigma1.setter
+    def sigma1(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def sigma2(self) -> float:
+        """
+        Viscous friction [N m s/rad].
+        """
+    @sigma2.setter
+    def sigma2(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class GraspMode:
+    """
+    Grasp state machine modes.
+    
+    Members:
+    
+      Open
+    
+      Grasping
+    
+      Holding
+    
+      SlipAvoidance
+    
+      Pivoting
+    
+      Releasing
+    """
+    Grasping: typing.ClassVar[GraspMode]
+    Holding: typing.ClassVar[GraspMode]
+    Open: typing.ClassVar[GraspMode]
+    Pivoting: typing.ClassVar[GraspMode]
+    Releasing: typing.ClassVar[GraspMode]
+    SlipAvoidance: typing.ClassVar[GraspMode]
+    __members__: typing.ClassVar[dict[str, GraspMode]]
+    @typing.overload
+    def __eq__(self, other: GraspMode) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: GraspMode) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class ControlStatus:
+    """
+    Result of a controller step.
+    
+    Members:
+    
+      Ok
+    
+      Saturated
+    
+      NonFiniteInput
+    
+      InvalidTimeStep
+    """
+    InvalidTimeStep: typing.ClassVar[ControlStatus]
+    NonFiniteInput: typing.ClassVar[ControlStatus]
+    Ok: typing.ClassVar[ControlStatus]
+    Saturated: typing.ClassVar[ControlStatus]
+    __members__: typing.ClassVar[dict[str, ControlStatus]]
+    @typing.overload
+    def __eq__(self, other: ControlStatus) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: ControlStatus) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class FingerCombination:
+    """
+    How per-finger minima combine.
+    
+    Members:
+    
+      Sum
+    
+      Max
+    """
+    Max: typing.ClassVar[FingerCombination]
+    Sum: typing.ClassVar[FingerCombination]
+    __members__: typing.ClassVar[dict[str, FingerCombination]]
+    @typing.overload
+    def __eq__(self, other: FingerCombination) -> bool:
+        ...
+    @typing.overload
+    def __eq__(self, other: typing.Any) -> bool:
+        ...
+    def __getstate__(self) -> int:
+        ...
+    def __hash__(self) -> int:
+        ...
+    def __index__(self) -> int:
+        ...
+    def __init__(self, value: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __int__(self) -> int:
+        ...
+    @typing.overload
+    def __ne__(self, other: FingerCombination) -> bool:
+        ...
+    @typing.overload
+    def __ne__(self, other: typing.Any) -> bool:
+        ...
+    def __repr__(self) -> str:
+        ...
+    def __setstate__(self, state: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    def __str__(self) -> str:
+        ...
+    @property
+    def name(self) -> str:
+        ...
+    @property
+    def value(self) -> int:
+        ...
+class SlipControllerParams:
+    """
+    Grasp controller parameters (SI units).
+    """
+    def __init__(self) -> None:
+        """
+        Defaults.
+        """
+    @property
+    def approach_force(self) -> float:
+        """
+        Command while closing [N].
+        """
+    @approach_force.setter
+    def approach_force(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def combine(self) -> FingerCombination:
+        """
+        FingerCombination of the minima.
+        """
+    @combine.setter
+    def combine(self, arg0: FingerCombination) -> None:
+        ...
+    @property
+    def contact_force(self) -> float:
+        """
+        Contact threshold [N].
+        """
+    @contact_force.setter
+    def contact_force(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dynamic_max(self) -> float:
+        """
+        Dynamic part saturation [N].
+        """
+    @dynamic_max.setter
+    def dynamic_max(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def ki(self) -> float:
+        """
+        Dynamic pseudo-integral gain [N/rad].
+        """
+    @ki.setter
+    def ki(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def kp(self) -> float:
+        """
+        Dynamic proportional gain [N s/rad].
+        """
+    @kp.setter
+    def kp(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def leak_time(self) -> float:
+        """
+        Pseudo-integral leak time [s].
+        """
+    @leak_time.setter
+    def leak_time(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_force(self) -> float:
+        """
+        Force cap [N].
+        """
+    @max_force.setter
+    def max_force(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def min_force(self) -> float:
+        """
+        Force floor [N].
+        """
+    @min_force.setter
+    def min_force(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mu(self) -> float:
+        """
+        Friction coefficient [-].
+        """
+    @mu.setter
+    def mu(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def observer(self) -> SlipObserverParams:
+        """
+        SlipObserverParams.
+        """
+    @observer.setter
+    def observer(self, arg0: SlipObserverParams) -> None:
+        ...
+    @property
+    def omega_deadband(self) -> float:
+        """
+        Slip velocity deadband [rad/s].
+        """
+    @omega_deadband.setter
+    def omega_deadband(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pads(self) -> list[PadParams]:
+        """
+        The two PadParams (list of 2).
+        """
+    @pads.setter
+    def pads(self, arg1: collections.abc.Sequence[PadParams]) -> None:
+        ...
+    @property
+    def ramp_rate(self) -> float:
+        """
+        Ramp rate [N/s].
+        """
+    @ramp_rate.setter
+    def ramp_rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def safety_gain(self) -> float:
+        """
+        Gain on the minimum force [-].
+        """
+    @safety_gain.setter
+    def safety_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class SlipController:
+    """
+    Grasp controller: slipping avoidance (static + dynamic) and gripper pivoting behind a state machine.
+    """
+    def __init__(self, params: SlipControllerParams) -> None:
+        """
+        Validate params (ValueError naming the field) and build the limit surfaces.
+        """
+    def finger_min_force(self, finger: typing.SupportsInt | typing.SupportsIndex, wrench: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"]) -> float:
+        """
+        Minimum normal force of one finger for its wrench [N] (no gain, floor or cap).
+        """
+    def grasp(self, target_force: typing.SupportsFloat | typing.SupportsIndex) -> bool:
+        """
+        Close until contact, then ramp to target_force [N]. Returns acceptance.
+        """
+    def hold(self, force: typing.SupportsFloat | typing.SupportsIndex) -> bool:
+        """
+        Hold a constant force [N] (in contact).
+        """
+    def last(self) -> dict:
+        """
+        Output of the last step (dict, as step_full).
+        """
+    def open(self) -> None:
+        """
+        Open at once (force 0).
+        """
+    def release(self) -> bool:
+        """
+        Ramp the force to zero, then open.
+        """
+    def start_pivoting(self) -> bool:
+        """
+        Gripper pivoting, entered by a ramp. Returns acceptance.
+        """
+    def start_slip_avoidance(self, dynamic: bool = False) -> bool:
+        """
+        Slipping avoidance; dynamic adds the observer-based part. Returns acceptance.
+        """
+    def step(self, wrench0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], wrench1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex) -> float:
+        """
+        One step with the finger wrenches (fx fy fz mx my mz in T [N, N m]) and dt [s]; returns the force command [N]. See last() for the full output.
+        """
+    def step_full(self, wrench0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], wrench1: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, 1]"], dt: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        Like step, returning a dict: force, fn_sa, fn_gp, fn_static, fn_dynamic, fn_measured [N], slip_velocity [rad/s], slip_angle [rad], mode, status.
+        """
+    @property
+    def mode(self) -> GraspMode:
+        """
+        Current GraspMode.
+        """
+    @property
+    def params(self) -> SlipControllerParams:
+        """
+        The parameters (copy).
+        """
+class ToolMotion:
+    """
+    Tool (T) motion: time series of poses X_WT with accelerations.
+    """
+    def __init__(self, t: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], X_WT: collections.abc.Sequence[typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[4, 4]"]], a_WT: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] = ..., w_WT: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] = ..., dw_WT: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[m, n]"] = ...) -> None:
+        """
+        t [s] (N, increasing), X_WT (N 4x4 poses), and optionally a_WT [m/s^2], w_WT [rad/s], dw_WT [rad/s^2] as (N, 3) in W; without them they come from finite differences of the poses (so a planned trajectory's FK can drive the sim).
+        """
+    def sample(self, t: typing.SupportsFloat | typing.SupportsIndex) -> dict:
+        """
+        Interpolated sample at t [s]: dict X_WT, a_WT, w_WT, dw_WT.
+        """
+    @property
+    def end_time(self) -> float:
+        """
+        [s]
+        """
+    @property
+    def start_time(self) -> float:
+        """
+        [s]
+        """
+class GripperModelParams:
+    """
+    Speed-controlled gripper with a force loop (SI).
+    """
+    def __init__(self) -> None:
+        """
+        Defaults (WSG-50-like).
+        """
+    @property
+    def delay(self) -> float:
+        """
+        Command delay [s].
+        """
+    @delay.setter
+    def delay(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def force_gain(self) -> float:
+        """
+        Force loop gain [(m/s)/N].
+        """
+    @force_gain.setter
+    def force_gain(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def lag(self) -> float:
+        """
+        Speed lag time constant [s].
+        """
+    @lag.setter
+    def lag(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_force(self) -> float:
+        """
+        Force limit [N].
+        """
+    @max_force.setter
+    def max_force(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_opening(self) -> float:
+        """
+        Gap limit [m].
+        """
+    @max_opening.setter
+    def max_opening(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_speed(self) -> float:
+        """
+        Speed limit [m/s].
+        """
+    @max_speed.setter
+    def max_speed(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def stiffness(self) -> float:
+        """
+        Finger + pad stiffness [N/m].
+        """
+    @stiffness.setter
+    def stiffness(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class TactileSensorParams:
+    """
+    Tactile sensor noise model (SI).
+    """
+    def __init__(self) -> None:
+        """
+        Defaults (500 Hz).
+        """
+    @property
+    def force_bias(self) -> float:
+        """
+        Tangential force bias [N].
+        """
+    @force_bias.setter
+    def force_bias(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def force_noise(self) -> float:
+        """
+        Force noise std [N].
+        """
+    @force_noise.setter
+    def force_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def rate(self) -> float:
+        """
+        Sample rate [Hz].
+        """
+    @rate.setter
+    def rate(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def seed(self) -> int:
+        """
+        Noise seed.
+        """
+    @seed.setter
+    def seed(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def torque_bias(self) -> float:
+        """
+        Torsion bias [N m].
+        """
+    @torque_bias.setter
+    def torque_bias(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def torque_noise(self) -> float:
+        """
+        Moment noise std [N m].
+        """
+    @torque_noise.setter
+    def torque_noise(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class GraspObject:
+    """
+    The grasped object (frame O at the grasp point).
+    """
+    def __init__(self) -> None:
+        """
+        Defaults.
+        """
+    @property
+    def cog(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        CoG offset in O [m].
+        """
+    @cog.setter
+    def cog(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def inertia(self) -> float:
+        """
+        Inertia about x_O through the CoG [kg m^2].
+        """
+    @inertia.setter
+    def inertia(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def mass(self) -> float:
+        """
+        [kg]
+        """
+    @mass.setter
+    def mass(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def width(self) -> float:
+        """
+        Width between the pads [m].
+        """
+    @width.setter
+    def width(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class GraspSimParams:
+    """
+    True contact and integration parameters (SI).
+    """
+    def __init__(self) -> None:
+        """
+        Defaults.
+        """
+    @property
+    def drop_distance(self) -> float:
+        """
+        Slip counted as a drop [m].
+        """
+    @drop_distance.setter
+    def drop_distance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def dt(self) -> float:
+        """
+        Internal step [s].
+        """
+    @dt.setter
+    def dt(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def gravity_W(self) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[3, 1]"]:
+        """
+        Gravity in W [m/s^2].
+        """
+    @gravity_W.setter
+    def gravity_W(self, arg0: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> None:
+        ...
+    @property
+    def mu(self) -> float:
+        """
+        True friction coefficient [-].
+        """
+    @mu.setter
+    def mu(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def pad(self) -> PadParams:
+        """
+        True PadParams (both fingers).
+        """
+    @pad.setter
+    def pad(self, arg0: PadParams) -> None:
+        ...
+    @property
+    def viscous_torsion(self) -> float:
+        """
+        Pad torsional viscosity [N m s/rad].
+        """
+    @viscous_torsion.setter
+    def viscous_torsion(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+class GraspSim:
+    """
+    Object-in-fingers simulation closed around a SlipController.
+    """
+    def __init__(self, params: GraspSimParams, object: GraspObject, gripper: GripperModelParams, sensor: TactileSensorParams) -> None:
+        """
+        Validate (ValueError naming the field).
+        """
+    def run(self, controller: SlipController, motion: ToolMotion, events: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, str, typing.SupportsFloat | typing.SupportsIndex]], duration: typing.SupportsFloat | typing.SupportsIndex, theta0: typing.SupportsFloat | typing.SupportsIndex = 0.0, force0: typing.SupportsFloat | typing.SupportsIndex = 0.0) -> dict:
+        """
+        Run for duration [s]; events = [(t [s], command, value [N])] with command in grasp, hold, slip_avoidance, slip_avoidance_dynamic, pivot, release, open. theta0: initial object angle [rad]; force0: initial squeeze [N] (0: pads just touching). Returns a dict of arrays at the sensor rate: t, theta, theta_vertical, omega, slip, fn, fn_measured, fn_sa, fn_gp, force_cmd, omega_est, tool_angle, mode (GraspMode ints), wrench0/1 (N x 6), and dropped, drop_time.
+        """
+def approach_angle(R_WT: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 3]"], forward_W: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> float:
+    """
+    Angle alpha [rad] between the approach axis z_T and the downward vertical, positive toward forward_W.
+    """
+def derive_switch_events(t: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], pivot_velocity: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex], holding: collections.abc.Sequence[bool], options: ModalitySwitchOptions = ...) -> list[SwitchEvent]:
+    """
+    Switch events from sample times [s], the pivot velocity [rad/s] and held flags.
+    """
+def grasp_frame(p_W: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"], forward_W: typing.Annotated[numpy.typing.ArrayLike, numpy.float64, "[3, 1]"]) -> typing.Annotated[numpy.typing.NDArray[numpy.float64], "[4, 4]"]:
+    """
+    Grasp frame O (4x4) at grasp point p_W [m] for a horizontal forward direction: x_O = forward x z_W (closing axis), y_O = -forward, z_O = down.
+    """
+def version() -> str:
+    """
+    The version of the C++ core, e.g. '0.1.0'.
+    """
