@@ -1,0 +1,532 @@
+"""Behavioural tests of the planner's Python face (pivotplan.Planner, plan_pick_and_place,
+modality_switch, the JointTrajectory output, bad input).
+
+Every successful plan here is re-checked independently of the planner: forward kinematics along
+the trajectory with a RobotModel that carries the object only while it is held, exact FCL
+distances (pp.CollisionWorld.pair_distance, which ignores any allowed-collision matrix) between
+the robot / object geometry and the scene's obstacles, the verticality of the object's CoG
+computed from FK, the phase sequence and the reported angles.
+"""
+from __future__ import annotations
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+import pivotplan as pp
+from pivotplan.planner import write_trajectories
+from pivotplan.scene import Obstacle, Scene, Spot, pose_matrix
+
+PHASES = ["open", "approach", "move_in", "grasp", "lift", "transport", "insert", "lower",
+          "release", "retreat"]
+GRIPPER = {"open": "open", "grasp": "close", "release": "release"}
+HELD = {"grasp", "lift", "transport", "insert", "lower", "release"}
+FINGERS = ("gripper_left_finger_link", "gripper_right_finger_link")
+ANGLE_TOL = 0.02  # [rad], the issue's verticality / angle target
+
+
+# -- independent references ----------------------------------------------------------------------
+def grasp_frame_ref(p, forward) -> np.ndarray:
+    """The grasp frame O, from the header's definition: x_O = f x z_W, y_O = -f, z_O = -z_W."""
+    z = np.array([0.0, 0.0, 1.0])
+    f = np.asarray(forward, float).copy()
+    f[2] = 0.0
+    f /= np.linalg.norm(f)
+    X = np.eye(4)
+    X[:3, 0], X[:3, 1], X[:3, 2], X[:3, 3] = np.cross(f, z), -f, -z, p
+    return X
+
+
+def approach_angle_ref(R_WT, forward) -> float:
+    """alpha: angle of z_T from the downward vertical, positive toward `forward`."""
+    z_T = np.asarray(R_WT)[:3, 2]
+    f = np.array([forward[0], forward[1], 0.0])
+    f /= np.linalg.norm(f)
+    return math.atan2(float(z_T @ f), float(-z_T[2]))
+
+
+def phase_of_samples(traj) -> list[str]:
+    """Per sample, the phase it belongs to (boundary samples go to the later phase)."""
+    out = []
+    for t in traj.t:
+        name = traj.phases[0]["name"]
+        for p in traj.phases:
+            if p["t_start"] <= t + 1e-9:
+                name = p["name"]
+        out.append(name)
+    return out
+
+
+def sample_at(traj, t) -> int:
+    return int(np.argmin(np.abs(traj.t - t)))
+
+
+def spot_geometry(planner, plan):
+    """(grasp point, forward, support name) of the plan's pick and place spots."""
+    scene, info = planner.scene, planner.knowledge[plan.object]
+    pick = scene.spot(plan.pick, "pick")
+    place = scene.spot(plan.place, "place")
+    p_pick = scene.grasp_point(pick, info)
+    p_place = scene.grasp_point(place, info, 0.003)
+    return (p_pick, np.asarray(pick.forward, float), pick.surface,
+            p_place, np.asarray(place.forward, float), place.surface)
+
+
+def recheck(planner, plan):
+    """Independent re-check of a successful pick-and-place plan (see the module docstring).
+    Returns a dict of measured quantities for further asserts."""
+    tr = plan.trajectory
+    info = planner.knowledge[plan.object]
+    robot = planner.model
+    n_robot = robot.robot_dof
+    assert tr.joint_names[:n_robot] == robot.joint_names
+    assert tr.joint_names[-1] == "pivot_joint"
+    p_pick, f_pick, pick_support, p_place, f_place, place_support = spot_geometry(planner, plan)
+
+    # phases: names, order, times, gripper commands, held flags
+    names = [p["name"] for p in tr.phases]
+    assert names == PHASES
+    for a, b in zip(tr.phases, tr.phases[1:]):
+        assert a["t_start"] < b["t_start"]
+        assert a["t_end"] == pytest.approx(b["t_start"], abs=1e-9)
+    assert tr.phases[0]["t_start"] == pytest.approx(tr.t[0])
+    assert tr.phases[-1]["t_end"] == pytest.approx(tr.t[-1])
+    for p in tr.phases:
+        assert p["gripper"] == GRIPPER.get(p["name"], "none"), p
+        assert p["holding"] == (p["name"] in HELD), p
+    widths = {p["name"]: p["gripper_width"] for p in tr.phases}
+    assert widths["grasp"] == pytest.approx(info.width)
+    assert widths["open"] > info.width and widths["release"] > info.width
+    assert np.all(np.diff(tr.t) > 0)
+    assert np.all(np.isfinite(tr.q)) and np.all(np.isfinite(tr.qd))
+
+    # three models: open gripper before the grasp, object attached while held, open after
+    open_model = robot.copy()
+    open_model.gripper_opening = widths["open"]
+    held_model = robot.copy()
+    info.attach_to(held_model)
+    post_model = robot.copy()
+    post_model.gripper_opening = widths["release"]
+    phase = phase_of_samples(tr)
+    held_idx = [i for i, ph in enumerate(phase) if ph in HELD]
+    assert held_idx == list(range(held_idx[0], held_idx[-1] + 1))
+
+    # the object: standing at the pick before, at its final held pose after
+    X_obj_pick = grasp_frame_ref(p_pick, f_pick) @ info.shape_pose()
+    X_WO_last = held_model.forward_kinematics(tr.q[held_idx[-1]], info.name)
+    X_obj_place = X_WO_last @ info.shape_pose()
+    # it was placed where asked, in the grasp frame asked (object vertical, closing axis kept)
+    X_WO_goal = grasp_frame_ref(p_place, f_place)
+    assert np.linalg.norm(X_WO_last[:3, 3] - X_WO_goal[:3, 3]) < 5e-3
+    assert np.allclose(X_WO_last[:3, :3], X_WO_goal[:3, :3], atol=0.03)
+
+    def world(model, extra):
+        w = pp.CollisionWorld(model)
+        env = {}
+        for o in planner.scene.obstacles:
+            env[o.name] = w.add_environment_object(o.name, o.shape(), o.X_WS)
+        if extra is not None:
+            env[info.name] = w.add_environment_object(info.name, info.shape(), extra)
+        return w, env
+
+    worlds = {"pre": world(open_model, X_obj_pick), "held": world(held_model, None),
+              "post": world(post_model, X_obj_place)}
+    # the planner's ignore rules: fingers may touch the object while moving in / out, the held
+    # object may touch its support while grasped and lifted at the pick, lowered and released at
+    # the place
+    allowed = {"move_in": (FINGERS, info.name), "retreat": (FINGERS, info.name),
+               "grasp": ((info.name,), pick_support), "lift": ((info.name,), pick_support),
+               "lower": ((info.name,), place_support),
+               "release": ((info.name,), place_support)}
+    min_d = math.inf
+    worst = None
+    for i, ph in enumerate(phase):
+        key = "held" if ph in HELD else ("pre" if PHASES.index(ph) < 3 else "post")
+        w, env = worlds[key]
+        q = tr.q[i] if key == "held" else tr.q[i, :n_robot]
+        for g in range(w.num_robot_geometries):
+            body = w.geometry_body(g)
+            for name, e in env.items():
+                rule = allowed.get(ph)
+                if rule and body in rule[0] and name == rule[1]:
+                    continue
+                d = w.pair_distance(q, g, e).distance
+                if d < min_d:
+                    min_d, worst = d, (i, ph, w.geometry_names[g], name)
+    assert min_d >= 0.0, f"penetration {min_d:.4f} m at sample/phase/pair {worst}"
+
+    # the object hangs vertical while held: the CoG straight below the grasp point
+    vert = []
+    for i in held_idx:
+        X = held_model.forward_kinematics(tr.q[i], info.name)
+        c = X[:3, :3] @ np.asarray(info.cog, float)
+        vert.append(math.acos(np.clip(-c[2] / np.linalg.norm(c), -1, 1)))
+    assert max(vert) < ANGLE_TOL, f"verticality error {max(vert):.4f} rad"
+    assert plan.max_verticality_error == pytest.approx(max(vert), abs=5e-3)
+
+    # the angles at the grasp and at the release, from the tool frame
+    i_grasp = sample_at(tr, tr.phases[PHASES.index("grasp")]["t_start"])
+    i_release = sample_at(tr, tr.phases[PHASES.index("release")]["t_start"])
+    R_grasp = robot.forward_kinematics(tr.q[i_grasp, :n_robot], robot.tip)[:3, :3]
+    R_release = held_model.forward_kinematics(tr.q[i_release], robot.tip)[:3, :3]
+    a_s, a_g = approach_angle_ref(R_grasp, f_pick), approach_angle_ref(R_release, f_place)
+    assert pp._core.approach_angle(R_grasp, f_pick) == pytest.approx(a_s, abs=1e-12)
+    # the tool is where the object's grasp point is, the closing axis along x_O
+    X_T = robot.forward_kinematics(tr.q[i_grasp, :n_robot], robot.tip)
+    assert np.linalg.norm(X_T[:3, 3] - p_pick) < 5e-3
+    assert abs(X_T[:3, 0] @ grasp_frame_ref(p_pick, f_pick)[:3, 0]) > 0.999
+    # the pivot joint stands still while the gripper closes and opens
+    for ph in ("grasp", "release"):
+        idx = [i for i, p in enumerate(phase) if p == ph]
+        assert np.ptp(tr.q[idx, -1]) == 0.0 and np.ptp(tr.q[idx, :n_robot], axis=0).max() == 0.0
+    return {"start_angle": a_s, "goal_angle": a_g, "min_distance": min_d,
+            "verticality": max(vert), "held": np.array([ph in HELD for ph in phase])}
+
+
+# -- fixtures ------------------------------------------------------------------------------------
+@pytest.fixture(scope="module")
+def robot_model():
+    return pp.RobotModel.default()
+
+
+@pytest.fixture(scope="module")
+def desk72(robot_model):
+    return pp.Planner(robot_model, pp.Scene.builtin("desk", height=0.72))
+
+
+@pytest.fixture(scope="module")
+def desk131(robot_model):
+    return pp.Planner(robot_model, pp.Scene.builtin("desk", height=1.31))
+
+
+@pytest.fixture(scope="module")
+def free_plan(desk72):
+    plan = desk72.plan_pick_and_place("E", commit=False)
+    assert plan.success, plan.reason
+    return plan
+
+
+@pytest.fixture(scope="module")
+def free_check(desk72, free_plan):
+    return recheck(desk72, free_plan)
+
+
+# -- pick and place ------------------------------------------------------------------------------
+def test_free_angles_desk_072_passes_the_independent_recheck(desk72, free_plan, free_check):
+    assert free_plan.status == "Success" and free_plan.reason == ""
+    assert free_plan.start_angle_free and free_plan.goal_angle_free
+    assert free_plan.pick == "floor_3" and free_plan.place == "desk"  # the scene's assignment
+    assert free_plan.planning_time > 0
+    assert free_check["min_distance"] >= 0.0
+    # the planner's own verified distance is not above what the exact re-check finds...
+    # (it checks more pairs: self-collision too) and positive
+    assert 0.0 < free_plan.min_distance <= free_check["min_distance"] + 1e-6
+
+
+def test_free_angles_reported_equal_the_tool_frame_angles(free_plan, free_check):
+    assert free_plan.start_angle == pytest.approx(free_check["start_angle"], abs=1e-6)
+    assert free_plan.goal_angle == pytest.approx(free_check["goal_angle"], abs=1e-6)
+    # free means chosen: here the planner pivots the object between the two
+    assert abs(free_plan.goal_angle - free_plan.start_angle) > 0.1
+
+
+def test_commit_false_keeps_the_world_and_repeats_the_plan(desk72, free_plan):
+    env_before = [(n, X.copy()) for n, _, X in desk72._core.environment]
+    again = desk72.plan_pick_and_place("E", commit=False)
+    assert again.success
+    np.testing.assert_array_equal(again.trajectory.q, free_plan.trajectory.q)
+    env_after = [(n, X) for n, _, X in desk72._core.environment]
+    assert [n for n, _ in env_before] == [n for n, _ in env_after]
+    for (_, a), (_, b) in zip(env_before, env_after):
+        np.testing.assert_array_equal(a, b)
+
+
+@pytest.mark.parametrize("a_s,a_g", [(math.pi / 4, -math.pi / 4), (0.0, math.pi / 4),
+                                     (-math.pi / 4, 0.0)])
+def test_fixed_angles_are_held(desk72, a_s, a_g):
+    plan = desk72.plan_pick_and_place("E", start_angle=a_s, goal_angle=a_g, commit=False)
+    assert plan.success, plan.reason
+    assert not plan.start_angle_free and not plan.goal_angle_free
+    check = recheck(desk72, plan)
+    assert check["start_angle"] == pytest.approx(a_s, abs=ANGLE_TOL)
+    assert check["goal_angle"] == pytest.approx(a_g, abs=ANGLE_TOL)
+    assert plan.start_angle == pytest.approx(check["start_angle"], abs=1e-6)
+    assert plan.goal_angle == pytest.approx(check["goal_angle"], abs=1e-6)
+
+
+@pytest.mark.parametrize("a", [0.0, math.pi / 4, -math.pi / 4, math.pi / 2])
+def test_desk_131_equal_fixed_angles_have_no_solution(desk131, a):
+    plan = desk131.plan_pick_and_place("E", start_angle=a, goal_angle=a, commit=False)
+    assert not plan.success
+    assert plan.status != "Success"
+    assert plan.reason
+    assert plan.switch_events == []
+
+
+def test_desk_131_free_goal_angle_has_a_solution(desk131):
+    plan = desk131.plan_pick_and_place("E", start_angle=0.0, goal_angle=None, commit=False)
+    assert plan.success, plan.reason
+    check = recheck(desk131, plan)
+    assert check["start_angle"] == pytest.approx(0.0, abs=ANGLE_TOL)
+    assert plan.goal_angle == pytest.approx(check["goal_angle"], abs=1e-6)
+    # the chosen goal angle is not the start angle: that (equal fixed) case has no solution
+    assert abs(plan.goal_angle) > math.pi / 4
+
+
+@pytest.mark.parametrize("a", [0.0, math.pi / 4])
+def test_no_pivoting_baseline_keeps_the_pivot_joint_constant(desk72, a):
+    plan = desk72.plan_pick_and_place("E", start_angle=a, goal_angle=a, lock_pivot=True,
+                                      commit=False)
+    assert plan.success, plan.reason
+    check = recheck(desk72, plan)
+    piv = plan.trajectory.q[check["held"], -1]
+    assert np.ptp(piv) < 1e-9
+    assert np.abs(plan.trajectory.qd[check["held"], -1]).max() < 1e-9
+    # no pivoting: slipping avoidance only
+    assert [e.mode for e in plan.switch_events] == [pp.Modality.SlippingAvoidance]
+    assert check["start_angle"] == pytest.approx(a, abs=ANGLE_TOL)
+    assert check["goal_angle"] == pytest.approx(a, abs=ANGLE_TOL)
+
+
+@pytest.mark.parametrize("a_s,a_g", [(0.0, math.pi / 4), (None, None), (0.0, None)])
+def test_lock_pivot_needs_equal_fixed_angles(desk72, a_s, a_g):
+    plan = desk72.plan_pick_and_place("E", start_angle=a_s, goal_angle=a_g, lock_pivot=True,
+                                      commit=False)
+    assert not plan.success
+    assert plan.status == "InvalidInput"
+    assert "lock_pivot" in plan.reason
+
+
+def test_unreachable_place_is_a_failed_result(robot_model):
+    base = pp.Scene.builtin("desk", height=0.72)
+    tower = Obstacle("tower", "box", (0.4, 0.4, 3.0), pose_matrix([2.6, -1.5, 1.5]))
+    scene = Scene("tower", base.obstacles + [tower], base.pick_spots,
+                  {"tower_top": Spot("tower_top", (2.6, -1.5), "tower", (1.0, 0.0, 0.0))})
+    planner = pp.Planner(robot_model, scene)
+    plan = planner.plan_pick_and_place("E", pick="floor_3", place="tower_top", commit=False)
+    assert not plan.success
+    assert plan.status in {"Stuck", "MaxSteps", "Infeasible"}
+    assert plan.reason
+    assert plan.switch_events == []
+    # a failed plan is not committed: the robot and the item stay where they were
+    np.testing.assert_array_equal(planner.q, scene.default_q(robot_model))
+
+
+def test_unknown_object_and_spot_and_nan_pose(desk72):
+    with pytest.raises(KeyError, match="'Z'"):
+        desk72.plan_pick_and_place("Z", commit=False)
+    with pytest.raises(KeyError, match="nonexistent"):
+        pp.KnowledgeBase.default()["nonexistent"]
+    with pytest.raises(ValueError, match="floor_99"):
+        desk72.plan_pick_and_place("E", pick="floor_99", commit=False)
+    with pytest.raises(ValueError, match="shelf_top"):
+        desk72.plan_pick_and_place("E", place="shelf_top", commit=False)
+    with pytest.raises(ValueError, match="pick"):
+        desk72.plan_pick_and_place("E", pick=np.array([1.0, math.nan, 0.2]), commit=False)
+    X = np.eye(4)
+    X[:3, 3] = [2.2, 0.0, 0.9]
+    X[0, 3] = math.inf
+    with pytest.raises(ValueError, match="place"):
+        desk72.plan_pick_and_place("E", place=X, commit=False)
+    with pytest.raises(ValueError, match="start_angle"):
+        desk72.plan_pick_and_place("E", start_angle=math.nan, commit=False)
+    with pytest.raises(ValueError):
+        desk72.plan_pick_and_place("E", pick=np.zeros(5), commit=False)
+
+
+# -- modality switch -----------------------------------------------------------------------------
+def test_switch_events_agree_with_the_pivot_velocity(free_plan, free_check):
+    tr = free_plan.trajectory
+    v = tr.qd[:, tr.column("pivot_joint")]
+    events = free_plan.switch_events
+    held = free_check["held"]
+    assert len(events) >= 3
+    assert events[0].sample == int(np.argmax(held))  # the first held sample
+    assert events[0].mode == pp.Modality.SlippingAvoidance
+    for k, e in enumerate(events):
+        assert held[e.sample]
+        assert e.t == pytest.approx(tr.t[e.sample])
+        assert (e.mode == pp.Modality.GripperPivoting) == (abs(v[e.sample]) > 0.01)
+        if k:
+            assert e.sample > events[k - 1].sample
+            assert e.mode != events[k - 1].mode
+        # the mode holds until the next event (or the end of the held interval)
+        end = events[k + 1].sample if k + 1 < len(events) else int(np.nonzero(held)[0][-1]) + 1
+        pivoting = np.abs(v[e.sample:end]) > 0.01
+        assert np.all(pivoting == (e.mode == pp.Modality.GripperPivoting))
+    # the result's events are modality_switch on its trajectory
+    again = pp.modality_switch(tr)
+    assert [(e.sample, e.mode) for e in again] == [(e.sample, e.mode) for e in events]
+
+
+def test_switch_threshold_above_the_max_pivot_speed(free_plan, free_check):
+    tr = free_plan.trajectory
+    vmax = np.abs(tr.qd[:, tr.column("pivot_joint")]).max()
+    assert vmax > 0.01
+    events = pp.modality_switch(tr, threshold=vmax * 1.001)
+    assert [(e.sample, e.mode) for e in events] == \
+        [(int(np.argmax(free_check["held"])), pp.Modality.SlippingAvoidance)]
+    # exactly at the max speed: still not pivoting (strictly above the threshold)
+    assert len(pp.modality_switch(tr, threshold=vmax)) == 1
+    assert len(pp.modality_switch(tr, threshold=vmax * 0.999)) >= 3
+    with pytest.raises(ValueError):
+        pp.modality_switch(tr, threshold=-0.1)
+    with pytest.raises(ValueError, match="no_joint"):
+        pp.modality_switch(tr, pivot_joint="no_joint")
+
+
+def test_switch_runtime_fires_every_planned_event_once_in_order(free_plan):
+    tr = free_plan.trajectory
+    q = tr.q[:, :-1]  # the joints the controller hears: no pivot joint
+    rt = pp.SwitchRuntime(q, free_plan.switch_events)
+    fired = []
+    for i in range(len(tr)):
+        out = rt.update(float(tr.t[i]) * 3.0 + 100.0, q[i])  # a wrong clock on purpose
+        assert out.status in (pp._core.SwitchRuntimeStatus.Ok,
+                              pp._core.SwitchRuntimeStatus.Finished)
+        if out.fired:
+            fired.append((out.event.sample, out.event.mode))
+    assert fired == [(e.sample, e.mode) for e in free_plan.switch_events]
+    bad = q[0].copy()
+    bad[3] = math.nan
+    assert rt.update(0.0, bad).status == pp._core.SwitchRuntimeStatus.BadInput
+    assert rt.update(0.0, q[0][:4]).status == pp._core.SwitchRuntimeStatus.BadInput
+
+
+# -- trajectory output ---------------------------------------------------------------------------
+def test_joint_trajectory_dict(free_plan):
+    tr = free_plan.trajectory
+    jt = tr.to_joint_trajectory()
+    assert jt["joint_names"] == tr.joint_names
+    assert len(jt["joint_names"]) == 10 and jt["joint_names"][-1] == "pivot_joint"
+    assert len(jt["points"]) == len(tr) == tr.q.shape[0] == tr.qd.shape[0]
+    times = [p["time_from_start"] for p in jt["points"]]
+    assert all(b > a for a, b in zip(times, times[1:]))
+    np.testing.assert_array_equal(np.array([p["positions"] for p in jt["points"]]), tr.q)
+    np.testing.assert_array_equal(np.array([p["velocities"] for p in jt["points"]]), tr.qd)
+    np.testing.assert_array_equal(np.array(times), tr.t)
+    # velocities are the finite differences of the positions (q <- q + qd dt), while moving
+    dt = np.diff(tr.t)
+    moving = [p for p in tr.phases if p["gripper"] == "none"]
+    for i in range(len(tr) - 1):
+        if any(p["t_start"] + 1e-9 < tr.t[i + 1] <= p["t_end"] + 1e-9 for p in moving):
+            np.testing.assert_allclose(tr.q[i + 1] - tr.q[i], tr.qd[i + 1] * dt[i], atol=1e-9)
+    json.dumps(jt)  # JSON-ready
+
+
+def test_write_trajectories(tmp_path, free_plan, desk72):
+    failed = desk72.plan_pick_and_place("E", start_angle=0.0, goal_angle=0.5, lock_pivot=True,
+                                        commit=False)
+    path = tmp_path / "traj.json"
+    write_trajectories(path, [free_plan, failed])
+    data = json.loads(path.read_text())
+    assert len(data) == 2
+    ok = data[0]
+    assert ok["success"] is True and data[1]["success"] is False and data[1]["reason"]
+    assert ok["object"] == "E" and ok["pick"] == "floor_3" and ok["place"] == "desk"
+    assert ok["start_angle"] == pytest.approx(free_plan.start_angle)
+    jt = ok["trajectory"]
+    assert jt["joint_names"] == free_plan.trajectory.joint_names
+    q = np.array([p["positions"] for p in jt["points"]])
+    np.testing.assert_array_equal(q, free_plan.trajectory.q)
+    t = np.array([p["time_from_start"] for p in jt["points"]])
+    np.testing.assert_array_equal(t, free_plan.trajectory.t)
+    assert np.all(np.diff(t) > 0)
+    assert [e["sample"] for e in ok["switch_events"]] == \
+        [e.sample for e in free_plan.switch_events]
+    assert [p["name"] for p in jt["phases"]] == PHASES
+    assert ok["duration_s"] == pytest.approx(free_plan.trajectory.t[-1])
+
+
+# -- single motions ------------------------------------------------------------------------------
+def _rot(axis, angle):
+    axis = np.asarray(axis, float) / np.linalg.norm(axis)
+    K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + math.sin(angle) * K + (1 - math.cos(angle)) * K @ K
+
+
+def _angle_between(Ra, Rb):
+    return math.acos(np.clip((np.trace(Ra.T @ Rb) - 1) / 2, -1, 1))
+
+
+@pytest.fixture(scope="module")
+def start_tool(desk72):
+    return desk72.model.forward_kinematics(desk72.q, desk72.model.tip)
+
+
+def _plan_ok(planner, goals, **kw):
+    res, traj, _ = planner.plan(goals, **kw)
+    assert res.success, res.reason
+    assert len(traj) > 1
+    np.testing.assert_array_equal(traj.q[0], planner.q)
+    assert traj.joint_names == planner.model.joint_names
+    return traj.q[-1]
+
+
+def test_plan_position_goal(desk72, start_tool):
+    target = start_tool[:3, 3] + [0.15, -0.1, 0.1]
+    q = _plan_ok(desk72, [pp.position_goal("tool_frame", target)])
+    assert np.linalg.norm(desk72.model.forward_kinematics(q, "tool_frame")[:3, 3] - target) < 3e-3
+    # a point on the frame other than its origin
+    point = np.array([0.0, 0.0, 0.1])
+    q = _plan_ok(desk72, [pp.position_goal("tool_frame", target, point=point)])
+    X = desk72.model.forward_kinematics(q, "tool_frame")
+    assert np.linalg.norm(X[:3, :3] @ point + X[:3, 3] - target) < 3e-3
+
+
+def test_plan_orientation_goal(desk72, start_tool):
+    R = _rot([1, 1, 0], 0.4) @ start_tool[:3, :3]
+    q = _plan_ok(desk72, [pp.orientation_goal("tool_frame", R)])
+    assert _angle_between(desk72.model.forward_kinematics(q, "tool_frame")[:3, :3], R) < 0.015
+
+
+def test_plan_pose_goal(desk72, start_tool):
+    X = np.eye(4)
+    X[:3, :3] = _rot([0, 0, 1], 0.5) @ start_tool[:3, :3]
+    X[:3, 3] = start_tool[:3, 3] + [0.3, 0.2, -0.1]
+    q = _plan_ok(desk72, [pp.pose_goal("tool_frame", X)])
+    Xq = desk72.model.forward_kinematics(q, "tool_frame")
+    assert np.linalg.norm(Xq[:3, 3] - X[:3, 3]) < 3e-3
+    assert _angle_between(Xq[:3, :3], X[:3, :3]) < 0.015
+
+
+def test_plan_axis_goal(desk72, start_tool):
+    d = np.array([1.0, 0.0, -1.0]) / math.sqrt(2)
+    q = _plan_ok(desk72, [pp.axis_goal("tool_frame", [0, 0, 1], d)])
+    z = desk72.model.forward_kinematics(q, "tool_frame")[:3, 2]
+    assert math.acos(np.clip(z @ d, -1, 1)) < 0.015
+
+
+def test_plan_joint_goal(desk72):
+    goal = {"shoulder_pan_joint": 0.4, "odom_x_joint": 0.3, "wrist_3_joint": -0.5}
+    q = _plan_ok(desk72, [pp.joint_goal(goal)])
+    names = desk72.model.joint_names
+    for j, v in goal.items():
+        assert q[names.index(j)] == pytest.approx(v, abs=1e-2)
+
+
+def test_plan_bad_goals_raise_value_error(desk72, start_tool):
+    with pytest.raises(ValueError, match="velocity"):
+        desk72.plan([{"kind": "velocity", "frame": "tool_frame"}])
+    with pytest.raises(ValueError, match="no_such_frame"):
+        desk72.plan([pp.position_goal("no_such_frame", [1, 0, 1])])
+    with pytest.raises(ValueError, match="no_such_joint"):
+        desk72.plan([pp.joint_goal({"no_such_joint": 0.1})])
+    with pytest.raises(ValueError, match="target"):
+        desk72.plan([pp.position_goal("tool_frame", [math.nan, 0, 1])])
+    with pytest.raises(ValueError):
+        desk72.plan([pp.position_goal("tool_frame", [1, 0, 1])], q0=np.full(9, math.nan))
+
+
+def test_plan_unreachable_goal_fails_with_a_reason(desk72):
+    res, traj, _ = desk72.plan([pp.position_goal("tool_frame", [0.0, 0.0, 4.0])])
+    assert not res.success
+    assert res.status in (pp.PlanStatus.Stuck, pp.PlanStatus.MaxSteps, pp.PlanStatus.Infeasible)
+    assert res.reason
+    # the motion stopped short but stayed valid: finite, and the tool went up
+    assert np.all(np.isfinite(traj.q))
+    z0 = desk72.model.forward_kinematics(traj.q[0], "tool_frame")[2, 3]
+    z1 = desk72.model.forward_kinematics(traj.q[-1], "tool_frame")[2, 3]
+    assert z1 > z0
