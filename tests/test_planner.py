@@ -530,3 +530,34 @@ def test_plan_unreachable_goal_fails_with_a_reason(desk72):
     z0 = desk72.model.forward_kinematics(traj.q[0], "tool_frame")[2, 3]
     z1 = desk72.model.forward_kinematics(traj.q[-1], "tool_frame")[2, 3]
     assert z1 > z0
+
+
+# -- known library bugs (strict xfail: they flip to failures once fixed) -------------------------
+@pytest.mark.xfail(strict=True, reason="deriveSwitchEvents debounces across held intervals: with "
+                   "min_duration a short first segment after a release is dropped and the new "
+                   "held interval gets no event (modality_switch.cpp)")
+def test_min_duration_keeps_the_event_that_starts_a_held_interval():
+    t = [0.1 * i for i in range(12)]
+    held = [True] * 4 + [False] * 3 + [True] * 5
+    v = [0.0] * 7 + [1.0] + [0.0] * 4  # a 0.1 s pivoting blip at the first sample after release
+    opts = pp._core.ModalitySwitchOptions()
+    opts.min_duration = 0.15
+    events = pp._core.derive_switch_events(t, v, held, opts)
+    assert 7 in [e.sample for e in events]
+
+
+@pytest.mark.xfail(strict=True, reason="SwitchRuntime breaks ties between identical planned "
+                   "samples toward the earliest: an event at a standstill (slipping avoidance "
+                   "at the start of the release) fires only when the robot moves again, at the "
+                   "retreat (switch_runtime.cpp)")
+def test_switch_runtime_fires_an_event_at_a_standstill_when_reached(free_plan):
+    tr = free_plan.trajectory
+    q = tr.q[:, :-1]
+    rt = pp.SwitchRuntime(q, free_plan.switch_events)
+    fired_at = {}
+    for i in range(len(tr)):
+        out = rt.update(float(tr.t[i]), q[i])
+        if out.fired:
+            fired_at[out.event.sample] = i
+    late = {s: i for s, i in fired_at.items() if i > s}
+    assert not late, f"events (planned sample: fed sample it fired at) fired late: {late}"

@@ -261,3 +261,19 @@ def test_mutations_start_from_a_valid_document(tmp_path):
     path = tmp_path / "ok.yaml"
     path.write_text(yaml.safe_dump(copy.deepcopy(_base_doc())))
     assert_same_scene(Scene.load(path), Scene.builtin("desk", 0.72))
+
+
+@pytest.mark.xfail(strict=True, reason="Obstacle.to_dict extracts rpy without handling pitch = "
+                   "+-pi/2: an exact rotation there saves as rpy (0, -pi/2, 0) and reloads as "
+                   "another rotation (scene.py)")
+def test_save_load_round_trip_at_gimbal_lock(tmp_path):
+    X = np.eye(4)
+    X[:3, :3] = [[0, -1, 0], [0, 0, -1], [1, 0, 0]]  # a proper rotation with pitch -pi/2
+    X[:3, 3] = [1.0, 0.0, 0.5]
+    assert np.allclose(X[:3, :3] @ X[:3, :3].T, np.eye(3)) and np.linalg.det(X[:3, :3]) > 0
+    base = Scene.builtin("desk", 0.72)
+    scene = Scene("lying", base.obstacles + [Obstacle("pipe", "cylinder", (0.05, 1.0), X)],
+                  base.pick_spots, base.place_spots)
+    path = tmp_path / "lying.yaml"
+    scene.save(path)
+    np.testing.assert_allclose(Scene.load(path).obstacle("pipe").X_WS, X, atol=1e-9)

@@ -1,0 +1,96 @@
+"""The ``pivotplan`` command line, run as the console script would be (pivotplan.cli:main) in a
+subprocess."""
+from __future__ import annotations
+
+import json
+import math
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+import pivotplan as pp
+
+PYTHON_DIR = str(Path(pp.__file__).resolve().parent.parent)
+JOINTS = ["odom_x_joint", "odom_y_joint", "odom_z_joint", "shoulder_pan_joint",
+          "shoulder_lift_joint", "elbow_joint", "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
+
+
+def run_cli(*args, timeout=120):
+    env = dict(os.environ)
+    env["PYTHONPATH"] = PYTHON_DIR + os.pathsep + env.get("PYTHONPATH", "")
+    code = "import sys; from pivotplan.cli import main; sys.argv[0] = 'pivotplan'; sys.exit(main())"
+    return subprocess.run([sys.executable, "-c", code, *args], capture_output=True, text=True,
+                          env=env, timeout=timeout)
+
+
+def test_help():
+    r = run_cli("--help")
+    assert r.returncode == 0, r.stderr
+    assert "usage: pivotplan" in r.stdout
+    for cmd in ("model", "demo", "experiment"):
+        assert cmd in r.stdout
+
+
+def test_no_command_prints_help_and_fails():
+    r = run_cli()
+    assert r.returncode == 2
+    assert "usage: pivotplan" in r.stdout
+
+
+def test_model():
+    r = run_cli("model")
+    assert r.returncode == 0, r.stderr
+    rows = {line.split()[0]: line.split() for line in r.stdout.splitlines() if line.strip()}
+    for j in JOINTS:
+        assert j in rows, f"{j} missing from:\n{r.stdout}"
+    assert "9 dofs" in r.stdout
+    # the base joints are prismatic (x, y) and continuous/revolute (yaw); arm joints revolute
+    assert rows["odom_x_joint"][1] == "prismatic"
+    assert rows["shoulder_pan_joint"][1] in ("revolute", "continuous")
+
+
+def test_model_bad_urdf_is_an_error_not_a_traceback(tmp_path):
+    r = run_cli("model", "--urdf", str(tmp_path / "missing.urdf"))
+    assert r.returncode == 2
+    assert "pivotplan: error" in r.stderr and "missing.urdf" in r.stderr
+    assert "Traceback" not in r.stderr
+
+
+def test_experiment_desk_grid(tmp_path):
+    out = tmp_path / "grid"
+    r = run_cli("experiment", "desk", "--height", "0.72", "--objects", "E", "--no-baseline",
+                "--out", str(out))
+    assert r.returncode == 0, r.stderr
+    data = json.loads((out / "grid.json").read_text())
+    assert (out / "grid.txt").read_text().strip() in r.stdout
+    assert data["scene"] == "desk_0.72"
+    assert data["angles"] == ["-pi/2", "-pi/4", "0", "pi/4", "pi/2", "free"]
+    grid = data["objects"]["E"]["grid"]
+    cells = [c for row in grid for c in row]
+    assert len(grid) == 6 and all(len(row) == 6 for row in grid) and len(cells) == 36
+    labels = data["angles"]
+    for i, row in enumerate(grid):
+        for j, c in enumerate(row):
+            assert (c["start"], c["goal"]) == (labels[i], labels[j])
+            assert "no_pivoting" not in c  # --no-baseline
+            if not c["success"]:
+                assert c["reason"], c
+                continue
+            assert c["planning_time_s"] > 0
+            for side, key in (("start", "start_angle"), ("goal", "goal_angle")):
+                assert isinstance(c[key], float) and math.isfinite(c[key]), c
+                if c[side] != "free":  # fixed angles are held
+                    fixed = {"-pi/2": -math.pi / 2, "-pi/4": -math.pi / 4, "0": 0.0,
+                             "pi/4": math.pi / 4, "pi/2": math.pi / 2}[c[side]]
+                    assert c[key] == pytest.approx(fixed, abs=0.02), c
+    free = grid[5][5]
+    assert free["success"], free
+    free_cells = [c for c in cells if "free" in (c["start"], c["goal"])]
+    assert len(free_cells) == 11
+    assert sum(c["success"] for c in free_cells) >= 6
+    n_ok = sum(c["success"] for c in cells)
+    assert n_ok >= 6
+    assert f"{n_ok}/36 cells planned" in r.stdout
