@@ -127,6 +127,9 @@ def recheck(planner, plan):
         env = {}
         for o in planner.scene.obstacles:
             env[o.name] = w.add_environment_object(o.name, o.shape(), o.X_WS)
+        for name, X in planner.items.items():  # other objects standing in the world
+            if name != info.name:
+                env[name] = w.add_environment_object(name, planner.knowledge[name].shape(), X)
         if extra is not None:
             env[info.name] = w.add_environment_object(info.name, info.shape(), extra)
         return w, env
@@ -156,6 +159,17 @@ def recheck(planner, plan):
                 if d < min_d:
                     min_d, worst = d, (i, ph, w.geometry_names[g], name)
     assert min_d >= 0.0, f"penetration {min_d:.4f} m at sample/phase/pair {worst}"
+    # the held object against the robot's own links, bar the gripper holding it
+    w, _ = worlds["held"]
+    obj = w.geometry_index(info.name)
+    gripper = {"gripper_base_link", *FINGERS, "tool0", "wrist_3_link"}
+    arm = [g for g in range(w.num_robot_geometries)
+           if g != obj and w.geometry_body(g) not in gripper]
+    assert len(arm) >= 8
+    for i in held_idx:
+        for g in arm:
+            d = w.pair_distance(tr.q[i], g, obj).distance
+            assert d >= 0.0, (i, phase[i], w.geometry_names[g], d)
 
     # the object hangs vertical while held: the CoG straight below the grasp point
     vert = []
@@ -252,6 +266,21 @@ def test_fixed_angles_are_held(desk72, a_s, a_g):
     check = recheck(desk72, plan)
     assert check["start_angle"] == pytest.approx(a_s, abs=ANGLE_TOL)
     assert check["goal_angle"] == pytest.approx(a_g, abs=ANGLE_TOL)
+    assert plan.start_angle == pytest.approx(check["start_angle"], abs=1e-6)
+    assert plan.goal_angle == pytest.approx(check["goal_angle"], abs=1e-6)
+
+
+@pytest.fixture(scope="module")
+def shelf(robot_model):
+    return pp.Planner(robot_model, pp.Scene.builtin("shelf"))
+
+
+@pytest.mark.parametrize("obj,layer", [("A", 0.2), ("B", 0.6), ("C", 0.93), ("D", 1.31)])
+def test_shelf_free_angles_pass_the_independent_recheck(shelf, obj, layer):
+    plan = shelf.plan_pick_and_place(obj, commit=False)
+    assert plan.success, plan.reason
+    assert plan.place == f"layer_{layer:.2f}"
+    check = recheck(shelf, plan)
     assert plan.start_angle == pytest.approx(check["start_angle"], abs=1e-6)
     assert plan.goal_angle == pytest.approx(check["goal_angle"], abs=1e-6)
 
