@@ -561,10 +561,7 @@ def test_plan_unreachable_goal_fails_with_a_reason(desk72):
     assert z1 > z0
 
 
-# -- known library bugs (strict xfail: they flip to failures once fixed) -------------------------
-@pytest.mark.xfail(strict=True, reason="deriveSwitchEvents debounces across held intervals: with "
-                   "min_duration a short first segment after a release is dropped and the new "
-                   "held interval gets no event (modality_switch.cpp)")
+# -- regression tests of bugs this suite found (debounce per held interval, standstill ties) --------
 def test_min_duration_keeps_the_event_that_starts_a_held_interval():
     t = [0.1 * i for i in range(12)]
     held = [True] * 4 + [False] * 3 + [True] * 5
@@ -575,10 +572,6 @@ def test_min_duration_keeps_the_event_that_starts_a_held_interval():
     assert 7 in [e.sample for e in events]
 
 
-@pytest.mark.xfail(strict=True, reason="SwitchRuntime breaks ties between identical planned "
-                   "samples toward the earliest: an event at a standstill (slipping avoidance "
-                   "at the start of the release) fires only when the robot moves again, at the "
-                   "retreat (switch_runtime.cpp)")
 def test_switch_runtime_fires_an_event_at_a_standstill_when_reached(free_plan):
     tr = free_plan.trajectory
     q = tr.q[:, :-1]

@@ -263,9 +263,6 @@ def test_mutations_start_from_a_valid_document(tmp_path):
     assert_same_scene(Scene.load(path), Scene.builtin("desk", 0.72))
 
 
-@pytest.mark.xfail(strict=True, reason="Obstacle.to_dict extracts rpy without handling pitch = "
-                   "+-pi/2: an exact rotation there saves as rpy (0, -pi/2, 0) and reloads as "
-                   "another rotation (scene.py)")
 def test_save_load_round_trip_at_gimbal_lock(tmp_path):
     X = np.eye(4)
     X[:3, :3] = [[0, -1, 0], [0, 0, -1], [1, 0, 0]]  # a proper rotation with pitch -pi/2

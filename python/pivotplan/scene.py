@@ -47,6 +47,18 @@ def rpy_matrix(roll: float, pitch: float, yaw: float) -> np.ndarray:
                      [-sp, cp * sr, cp * cr]])
 
 
+def matrix_rpy(R) -> list[float]:
+    """Roll, pitch, yaw [rad] with R = Rz(yaw) Ry(pitch) Rx(roll); at pitch = +-pi/2 (gimbal
+    lock) roll is set to 0 and yaw carries the whole rotation about the vertical."""
+    R = np.asarray(R, float)
+    sp = -R[2, 0]
+    if abs(sp) > 1.0 - 1e-12:
+        pitch = math.copysign(math.pi / 2, sp)
+        # R = Rz(yaw) Ry(+-pi/2): R[0,1] = -sin(yaw), R[1,1] = cos(yaw)
+        return [0.0, pitch, math.atan2(-R[0, 1], R[1, 1])]
+    return [math.atan2(R[2, 1], R[2, 2]), math.asin(sp), math.atan2(R[1, 0], R[0, 0])]
+
+
 def pose_matrix(xyz, rpy=(0.0, 0.0, 0.0)) -> np.ndarray:
     X = np.eye(4)
     X[:3, :3] = rpy_matrix(*rpy)
@@ -85,9 +97,7 @@ class Obstacle:
             shape["radius"], shape["length"] = float(self.dims[0]), float(self.dims[1])
         else:
             shape["radius"] = float(self.dims[0])
-        R = self.X_WS[:3, :3]
-        rpy = [math.atan2(R[2, 1], R[2, 2]), -math.asin(max(-1.0, min(1.0, R[2, 0]))),
-               math.atan2(R[1, 0], R[0, 0])]
+        rpy = matrix_rpy(self.X_WS[:3, :3])
         return {"name": self.name, "shape": shape,
                 "pose": {"xyz": [float(v) for v in self.X_WS[:3, 3]],
                          "rpy": [round(v, 12) for v in rpy]}}

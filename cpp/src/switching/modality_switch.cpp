@@ -27,29 +27,37 @@ std::vector<SwitchEvent> deriveSwitchEvents(const std::vector<double>& t,
     if (i > 0 && t[i] < t[i - 1])
       throw InputError("modality switch: times decrease at sample " + std::to_string(i));
   }
-  // Raw segments: a new event wherever the mode changes while held.
-  std::vector<SwitchEvent> raw;
-  bool was_held = false;
-  for (std::size_t i = 0; i < t.size(); ++i) {
+  // Per held interval (a maximal run of held samples): raw segments are maximal runs of one
+  // mode; a segment lasts from its first sample to the sample after its last one (held or
+  // not; the last time at the end of the data). The first segment of an interval always
+  // stands (it is the mode the grasp enters); a later segment shorter than min_duration takes
+  // the mode of the one before it. Events: each interval's first sample, and every change.
+  const std::size_t n = t.size();
+  auto raw = [&](std::size_t i) {
+    return std::abs(v[i]) > options.threshold ? Modality::GripperPivoting
+                                              : Modality::SlippingAvoidance;
+  };
+  std::vector<SwitchEvent> out;
+  for (std::size_t i = 0; i < n;) {
     if (!holding[i]) {
-      was_held = false;
+      ++i;
       continue;
     }
-    const Modality mode = std::abs(v[i]) > options.threshold ? Modality::GripperPivoting
-                                                              : Modality::SlippingAvoidance;
-    if (!was_held || raw.empty() || raw.back().mode != mode)
-      raw.push_back({t[i], mode, static_cast<int>(i)});
-    was_held = true;
-  }
-  if (options.min_duration <= 0.0 || raw.size() < 2) return raw;
-  // Debounce: a segment shorter than min_duration takes the mode of the one before it.
-  std::vector<SwitchEvent> out;
-  for (std::size_t k = 0; k < raw.size(); ++k) {
-    const double end = k + 1 < raw.size() ? raw[k + 1].t : t.back();
-    const bool short_segment = end - raw[k].t < options.min_duration && k > 0;
-    if (short_segment) continue;
-    if (!out.empty() && out.back().mode == raw[k].mode) continue;
-    out.push_back(raw[k]);
+    std::size_t last = i;  // the held interval is [i, last]
+    while (last + 1 < n && holding[last + 1]) ++last;
+    Modality kept = raw(i);
+    out.push_back({t[i], kept, static_cast<int>(i)});
+    for (std::size_t s = i; s <= last;) {
+      std::size_t e = s;
+      while (e + 1 <= last && raw(e + 1) == raw(s)) ++e;  // segment [s, e]
+      const double end = e + 1 < n ? t[e + 1] : t[n - 1];
+      if (s != i && end - t[s] >= options.min_duration && raw(s) != kept) {
+        kept = raw(s);
+        out.push_back({t[s], kept, static_cast<int>(s)});
+      }
+      s = e + 1;
+    }
+    i = last + 1;
   }
   return out;
 }

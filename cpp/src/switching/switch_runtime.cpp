@@ -36,15 +36,17 @@ SwitchRuntimeOutput SwitchRuntime::update(double t, const Eigen::Ref<const Eigen
     out.status = SwitchRuntimeStatus::BadInput;
     return out;
   }
-  // Nearest planned sample in [progress, progress + window]; progress never goes back.
+  // Nearest planned sample in [progress, progress + window]; progress never goes back. Ties
+  // (a planned standstill: identical samples) go to the latest, so an event inside a
+  // standstill fires as soon as its configuration is reached, not when the robot moves on.
   const int last = static_cast<int>(planned_.rows()) - 1;
   const int end = std::min(last, progress_ + options_.window);
   double best = std::numeric_limits<double>::infinity();
   int best_k = progress_;
   for (int k = progress_; k <= end; ++k) {
     const double d = (planned_.row(k).transpose() - q).norm();
-    if (d < best - 1e-12) {
-      best = d;
+    if (d <= best + 1e-12) {
+      if (d < best) best = d;
       best_k = k;
     }
   }

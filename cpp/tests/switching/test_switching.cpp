@@ -255,7 +255,7 @@ TEST(DeriveSwitchEvents, MinDurationMatchesBruteForceOneHeldInterval) {
 // was dropped, and when the next segment had the mode of the previous interval's last one,
 // the new interval got no event at all.
 // DISABLED: fails on the current library (see the report); enable when fixed.
-TEST(DeriveSwitchEvents, DISABLED_MinDurationKeepsTheEventStartingAHeldIntervalAfterARelease) {
+TEST(DeriveSwitchEvents, MinDurationKeepsTheEventStartingAHeldIntervalAfterARelease) {
   const std::vector<double> t = times(12, 0.1);
   //                             held 0..3 (SA)  gap 4..6   held 7..11: GP blip, then SA
   const std::vector<char> h = {1, 1, 1, 1, 0, 0, 0, 1, 1, 1, 1, 1};
@@ -273,7 +273,7 @@ TEST(DeriveSwitchEvents, DISABLED_MinDurationKeepsTheEventStartingAHeldIntervalA
 // start of the next interval's first segment, across the unheld gap, so a one-sample blip
 // just before a release counted as long and was not merged.
 // DISABLED: fails on the current library (see the report); enable when fixed.
-TEST(DeriveSwitchEvents, DISABLED_MinDurationDoesNotCountTheUnheldGapIntoASegment) {
+TEST(DeriveSwitchEvents, MinDurationDoesNotCountTheUnheldGapIntoASegment) {
   const std::vector<double> t = times(14, 0.1);
   //                           held 0..4: SA SA SA SA GP | gap 5..11 | held 12..13 SA
   const std::vector<char> h = {1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 0, 0, 1, 1};
@@ -516,7 +516,7 @@ TEST_F(SwitchRuntimePlanned, ThePlannedSamplesFireEachEventAtItsSample) {
 // at the first sample of the standstill and the event fires only when the robot moves again
 // (at the start of the retreat, 10 samples = 0.5 s late, after the gripper has opened).
 // DISABLED: fails on the current library (see the report); enable when fixed.
-TEST_F(SwitchRuntimePlanned, DISABLED_EventAtAStandstillFiresWhenItsConfigurationIsReached) {
+TEST_F(SwitchRuntimePlanned, EventAtAStandstillFiresWhenItsConfigurationIsReached) {
   const PlannedCase& c = deskPlan();
   SwitchRuntime rt(c.robot_q, c.events);
   const auto at = feed(rt, rows(c.robot_q), c.t);
