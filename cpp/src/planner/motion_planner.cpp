@@ -172,8 +172,8 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
   I.Jb.resize(3, n);
   I.row.resize(n);
 
+  for (const auto& g : motion.goals) g->weight = options_.goal_weight;
   const StepContext ctx{model_, I.data, options_.dt};
-  const double max_pairs = 256;
   int slow_steps = 0;
   double best_error = std::numeric_limits<double>::infinity();
   int best_step = 0;
@@ -217,11 +217,8 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
     const auto t2 = Clock::now();
 
     // Build the QP.
-    I.builder.reset(n, static_cast<int>(std::min<std::size_t>(I.pairs.size(), max_pairs)));
-    for (const auto& g : motion.goals) {
-      g->weight = options_.goal_weight;
-      I.builder.addTask(*g, ctx);
-    }
+    I.builder.reset(n, static_cast<int>(I.pairs.size()));  // one row per pair at most
+    for (const auto& g : motion.goals) I.builder.addTask(*g, ctx);
     for (const auto& x : motion.extra) I.builder.addTask(*x, ctx);
     if (pivot_task) I.builder.addTask(*pivot_task, ctx);
     I.builder.addDamping(options_.damping, I.cost);
@@ -244,7 +241,7 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
       }
       const double lo = -options_.damper_gain / options_.dt * (p.distance - margin);
       if (I.row.squaredNorm() < 1e-18) continue;  // no dof moves this pair
-      if (!I.builder.addRow(I.row, lo, std::numeric_limits<double>::infinity())) break;
+      I.builder.addRow(I.row, lo, std::numeric_limits<double>::infinity());
       ++used_pairs;
     }
     QpProblem& problem = I.builder.finish();
