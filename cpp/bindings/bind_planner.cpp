@@ -219,11 +219,15 @@ void bind_planner(py::module_& m) {
   py::class_<MotionPlanner>(m, "MotionPlanner",
                             "Velocity-resolved whole-body planner over a static environment.")
       .def(py::init([](const PyRobotModel& model, const py::list& environment,
-                       const PlannerOptions& options) {
-             return MotionPlanner(model.model, toEnvironment(environment), options);
+                       const PlannerOptions& options, const AllowedCollisionMatrix* acm) {
+             return MotionPlanner(model.model, toEnvironment(environment), options, acm);
            }),
            py::arg("model"), py::arg("environment"), py::arg("options") = PlannerOptions{},
-           "model: RobotModel (copied); environment: list of (name, Shape, X_WS 4x4).")
+           py::arg("acm") = nullptr,
+           "model: RobotModel (copied); environment: list of (name, Shape, X_WS 4x4); acm: an "
+           "AllowedCollisionMatrix of this robot to reuse (None: computed, ~0.2 s).")
+      .def_property_readonly("allowed_collisions", &MotionPlanner::allowedCollisions,
+                             "The allowed-collision matrix of the robot links.")
       .def_property_readonly(
           "joint_names",
           [](const MotionPlanner& p) {

@@ -8,7 +8,9 @@ import numpy.typing
 import typing
 __all__: list[str] = ['AllowedCollisionMatrix', 'CartesianGains', 'CollisionGeometry', 'CollisionWorld', 'ControlStatus', 'DistancePair', 'FingerCombination', 'GraspMode', 'GraspObject', 'GraspSim', 'GraspSimParams', 'GripperCommand', 'GripperModelParams', 'InputError', 'JointLimitsOptions', 'LimitSurface', 'Modality', 'ModalitySwitchOptions', 'MotionPlanner', 'MotionResult', 'MotionSummary', 'PadParams', 'Phase', 'PickAndPlaceResult', 'PlanStatus', 'PlannerOptions', 'RobotModel', 'Shape', 'ShapeType', 'SlipController', 'SlipControllerParams', 'SlipObserverParams', 'StepTimings', 'SwitchEvent', 'SwitchRuntime', 'SwitchRuntimeOptions', 'SwitchRuntimeOutput', 'SwitchRuntimeStatus', 'TactileSensorParams', 'ToolMotion', 'Trajectory', 'approach_angle', 'derive_switch_events', 'grasp_frame', 'version']
 class InputError(ValueError):
-    pass
+    """
+    Bad input (a file, field, link, index or value); the message names it. A ValueError.
+    """
 class ShapeType:
     """
     Kind of collision shape.
@@ -1066,9 +1068,9 @@ class MotionPlanner:
     """
     Velocity-resolved whole-body planner over a static environment.
     """
-    def __init__(self, model: RobotModel, environment: list, options: PlannerOptions = ...) -> None:
+    def __init__(self, model: RobotModel, environment: list, options: PlannerOptions = ..., acm: AllowedCollisionMatrix = None) -> None:
         """
-        model: RobotModel (copied); environment: list of (name, Shape, X_WS 4x4).
+        model: RobotModel (copied); environment: list of (name, Shape, X_WS 4x4); acm: an AllowedCollisionMatrix of this robot to reuse (None: computed, ~0.2 s).
         """
     def attach_object(self, model: RobotModel) -> None:
         """
@@ -1089,6 +1091,11 @@ class MotionPlanner:
     def set_solver(self, name: str) -> None:
         """
         Switch the QP backend ('proxqp', 'ipopt').
+        """
+    @property
+    def allowed_collisions(self) -> AllowedCollisionMatrix:
+        """
+        The allowed-collision matrix of the robot links.
         """
     @property
     def environment(self) -> list:

@@ -19,6 +19,10 @@ from .scene import Scene, Spot
 
 PlannerOptions = _core.PlannerOptions
 
+# Allowed-collision matrices by robot (URDF, chain, opening, samples): computing one samples
+# thousands of configurations, so planners for the same robot share it within a process.
+_ACM_CACHE: dict[tuple, object] = {}
+
 
 # -- goals for Planner.plan ----------------------------------------------------------------------
 def position_goal(frame: str, target, point=None) -> dict:
@@ -165,7 +169,11 @@ class Planner:
         self.options = options if options is not None else PlannerOptions()
         self.knowledge = knowledge if knowledge is not None else KnowledgeBase.default()
         self.items: dict[str, np.ndarray] = {}  # object name -> X_WS of its shape
-        self._core = _core.MotionPlanner(model, scene.environment(), self.options)
+        key = (model.source, model.root, model.tip, round(model.gripper_opening, 9),
+               self.options.acm_samples)
+        acm = _ACM_CACHE.get(key)
+        self._core = _core.MotionPlanner(model, scene.environment(), self.options, acm)
+        _ACM_CACHE.setdefault(key, self._core.allowed_collisions)
         self.q = scene.default_q(model)  # the robot's current configuration
 
     @property

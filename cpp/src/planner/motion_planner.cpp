@@ -75,7 +75,8 @@ class IgnoreRule {
 };
 }  // namespace
 
-MotionPlanner::MotionPlanner(RobotModel model, Environment environment, PlannerOptions options)
+MotionPlanner::MotionPlanner(RobotModel model, Environment environment, PlannerOptions options,
+                             const AllowedCollisionMatrix* acm)
     : model_(std::move(model)), environment_(std::move(environment)), options_(options) {
   environment_.validate();
   if (!(options_.dt > 0) || !std::isfinite(options_.dt))
@@ -88,9 +89,13 @@ MotionPlanner::MotionPlanner(RobotModel model, Environment environment, PlannerO
     throw InputError("PlannerOptions.damper_gain must be in (0, 1]");
   if (!(options_.damping > 0)) throw InputError("PlannerOptions.damping must be positive");
   solver_ = makeQpSolver(options_.solver.empty() ? defaultQpSolverName() : options_.solver);
-  AcmOptions acm_options;
-  acm_options.samples = options_.acm_samples;
-  acm_ = AllowedCollisionMatrix::compute(model_, acm_options);
+  if (acm) {
+    acm_ = *acm;
+  } else {
+    AcmOptions acm_options;
+    acm_options.samples = options_.acm_samples;
+    acm_ = AllowedCollisionMatrix::compute(model_, acm_options);
+  }
   refresh();
 }
 

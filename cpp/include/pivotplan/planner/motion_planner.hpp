@@ -83,8 +83,11 @@ struct MotionResult {
 
 class MotionPlanner {
  public:
-  /// Throws InputError on a bad environment or options.
-  MotionPlanner(RobotModel model, Environment environment, PlannerOptions options = {});
+  /// Throws InputError on a bad environment or options. The allowed-collision matrix of the
+  /// robot links is computed from `options.acm_samples` random samples unless `acm` is given
+  /// (one computed before for the same robot, e.g. cached by the caller).
+  MotionPlanner(RobotModel model, Environment environment, PlannerOptions options = {},
+                const AllowedCollisionMatrix* acm = nullptr);
   ~MotionPlanner();
   MotionPlanner(MotionPlanner&&) noexcept;
 
