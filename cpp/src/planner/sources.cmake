@@ -1,6 +1,6 @@
 # Sources of the planner area (paths relative to cpp/).
 list(APPEND PIVOTPLAN_SOURCES
-  src/planner/frame_tasks.cpp
+  src/planner/tasks.cpp
   src/planner/limits.cpp
   src/planner/qp_builder.cpp
   src/planner/trajectory.cpp

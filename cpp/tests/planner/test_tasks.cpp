@@ -7,7 +7,11 @@
 #include <Eigen/QR>
 
 #include "pivotplan/model/kinematics.hpp"
-#include "pivotplan/planner/frame_tasks.hpp"
+#include "pivotplan/planner/axis_align_task.hpp"
+#include "pivotplan/planner/joint_task.hpp"
+#include "pivotplan/planner/orientation_task.hpp"
+#include "pivotplan/planner/pivot_task.hpp"
+#include "pivotplan/planner/position_task.hpp"
 #include "pivotplan/planner/limits.hpp"
 #include "planner_test_util.hpp"
 

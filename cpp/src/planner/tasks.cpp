@@ -1,4 +1,8 @@
-#include "pivotplan/planner/frame_tasks.hpp"
+#include "pivotplan/planner/axis_align_task.hpp"
+#include "pivotplan/planner/joint_task.hpp"
+#include "pivotplan/planner/orientation_task.hpp"
+#include "pivotplan/planner/pivot_task.hpp"
+#include "pivotplan/planner/position_task.hpp"
 
 #include <cmath>
 
