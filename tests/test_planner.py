@@ -22,7 +22,8 @@ from pivotplan.scene import Obstacle, Scene, Spot, pose_matrix
 PHASES = ["open", "approach", "move_in", "grasp", "lift", "transport", "insert", "lower",
           "release", "retreat"]
 GRIPPER = {"open": "open", "grasp": "close", "release": "release"}
-HELD = {"grasp", "lift", "transport", "insert", "lower", "release"}
+HELD = {"lift", "transport", "insert", "lower"}  # the fingers close and open in grasp and release
+ATTACHED = HELD | {"grasp", "release"}  # the object is between the fingers
 FINGERS = ("gripper_left_finger_link", "gripper_right_finger_link")
 ANGLE_TOL = 0.02  # [rad], the verticality / angle target
 
@@ -146,7 +147,7 @@ def recheck(planner, plan):
     min_d = math.inf
     worst = None
     for i, ph in enumerate(phase):
-        key = "held" if ph in HELD else ("pre" if PHASES.index(ph) < 3 else "post")
+        key = "held" if ph in ATTACHED else ("pre" if PHASES.index(ph) < 3 else "post")
         w, env = worlds[key]
         q = tr.q[i] if key == "held" else tr.q[i, :n_robot]
         for g in range(w.num_robot_geometries):
@@ -285,13 +286,19 @@ def test_shelf_free_angles_pass_the_independent_recheck(shelf, obj, layer):
     assert plan.goal_angle == pytest.approx(check["goal_angle"], abs=1e-6)
 
 
-@pytest.mark.parametrize("a", [0.0, math.pi / 4, -math.pi / 4, math.pi / 2])
-def test_desk_131_equal_fixed_angles_have_no_solution(desk131, a):
+@pytest.mark.parametrize("a", [0.0, math.pi / 4, -math.pi / 4])  # pi/2 fails at the floor pick anywhere
+def test_desk_131_equal_fixed_angles_have_no_solution(desk131, desk72, a):
     plan = desk131.plan_pick_and_place("E", start_angle=a, goal_angle=a, commit=False)
     assert not plan.success
     assert plan.status != "Success"
     assert plan.reason
     assert plan.switch_events == []
+    # It is the high desk that defeats it: the pick went through, the place did not ...
+    failed = [m["name"] for m in plan.motions if m["status"] != "Success"]
+    assert failed and failed[0] in ("transport", "insert", "lower"), plan.reason
+    # ... and the same request onto the 0.72 m desk succeeds.
+    low = desk72.plan_pick_and_place("E", start_angle=a, goal_angle=a, commit=False)
+    assert low.success, low.reason
 
 
 def test_desk_131_free_goal_angle_has_a_solution(desk131):
@@ -369,11 +376,13 @@ def test_unknown_object_and_spot_and_nan_pose(desk72):
 def test_switch_events_agree_with_the_pivot_velocity(free_plan, free_check):
     tr = free_plan.trajectory
     v = tr.qd[:, tr.column("pivot_joint")]
-    events = free_plan.switch_events
+    events = pp.modality_switch(tr, 0.01)  # no debounce: every change of the raw mode
     held = free_check["held"]
     assert len(events) >= 3
     assert events[0].sample == int(np.argmax(held))  # the first held sample
-    assert events[0].mode == pp.Modality.SlippingAvoidance
+    # the plan's own events are the same profile debounced by 0.25 s: a subset, same modes
+    raw = {(e.sample, e.mode) for e in events}
+    assert {(e.sample, e.mode) for e in free_plan.switch_events} <= raw
     for k, e in enumerate(events):
         assert held[e.sample]
         assert e.t == pytest.approx(tr.t[e.sample])
@@ -436,12 +445,11 @@ def test_joint_trajectory_dict(free_plan):
     np.testing.assert_array_equal(np.array([p["positions"] for p in jt["points"]]), tr.q)
     np.testing.assert_array_equal(np.array([p["velocities"] for p in jt["points"]]), tr.qd)
     np.testing.assert_array_equal(np.array(times), tr.t)
-    # velocities are the finite differences of the positions (q <- q + qd dt), while moving
+    # a sample's velocity holds from its time on: q[i+1] = q[i] + qd[i] dt, everywhere (the
+    # gripper phases stand still with zero velocity)
     dt = np.diff(tr.t)
-    moving = [p for p in tr.phases if p["gripper"] == "none"]
-    for i in range(len(tr) - 1):
-        if any(p["t_start"] + 1e-9 < tr.t[i + 1] <= p["t_end"] + 1e-9 for p in moving):
-            np.testing.assert_allclose(tr.q[i + 1] - tr.q[i], tr.qd[i + 1] * dt[i], atol=1e-9)
+    np.testing.assert_allclose(tr.q[1:] - tr.q[:-1], tr.qd[:-1] * dt[:, None], atol=1e-9)
+    assert np.all(tr.qd[-1] == 0.0)
     json.dumps(jt)  # JSON-ready
 
 

@@ -272,11 +272,8 @@ void bind_planner(py::module_& m) {
             Eigen::VectorXd q = q0;
             double t = 0.0;
             p.resetTimings();
-            MotionResult r;
-            {
-              py::gil_scoped_release release;
-              r = p.plan(motion, q, traj, t);
-            }
+            // The GIL stays held: a MotionPlanner's workspace is not shared between threads.
+            const MotionResult r = p.plan(motion, q, traj, t);
             return py::make_tuple(r, traj, p.timings());
           },
           py::arg("goals"), py::arg("q0"), py::arg("pivot_vertical") = true,
@@ -303,8 +300,7 @@ void bind_planner(py::module_& m) {
             req.lock_pivot = lock_pivot;
             req.pick_support = pick_support;
             req.place_support = place_support;
-            py::gil_scoped_release release;
-            return planPickAndPlace(p, req, q0);
+            return planPickAndPlace(p, req, q0);  // GIL held: the planner is not thread-safe
           },
           py::arg("object_model"), py::arg("object_name"), py::arg("p_WPick"),
           py::arg("forward_pick"), py::arg("p_WPlace"), py::arg("forward_place"),

@@ -44,7 +44,7 @@ def _hermite(t: np.ndarray, q: np.ndarray, ts: np.ndarray) -> np.ndarray:
 
 def simulate_plan(plan, robot=None, config=None, rate: float = 200.0, settle: float = 1.0,
                   seed: int = 1, dynamic: bool = False,
-                  min_mode_duration: float = 0.3) -> ExecutionReport:
+                  min_mode_duration: float = 0.25) -> ExecutionReport:
     """Run the held part of `plan` (a successful PickAndPlacePlan) in the GraspSim.
 
     robot: the RobotModel the plan was made for (default robot if None); config: a

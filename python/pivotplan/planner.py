@@ -79,11 +79,12 @@ class Trajectory:
         return self.joint_names.index(joint)
 
     def holding(self) -> np.ndarray:
-        """Per sample: True while the object is held."""
+        """Per sample: True while the object is held (a phase owns the samples from its start
+        up to, not including, its end: the sample at a boundary starts the next phase)."""
         held = np.zeros(len(self.t), bool)
         for p in self.phases:
             if p["holding"]:
-                held |= (self.t >= p["t_start"] - 1e-9) & (self.t <= p["t_end"] + 1e-9)
+                held |= (self.t >= p["t_start"] - 1e-9) & (self.t < p["t_end"] - 1e-9)
         return held
 
     def to_joint_trajectory(self) -> dict:
@@ -220,11 +221,15 @@ class Planner:
     def plan_pick_and_place(self, obj: str | ObjectInfo, pick=None, place=None,
                             start_angle: float | None = None, goal_angle: float | None = None,
                             lock_pivot: bool = False, q0=None, commit: bool = True,
-                            switch_threshold: float = 0.01) -> PickAndPlacePlan:
+                            switch_threshold: float = 0.01,
+                            switch_min_duration: float = 0.25) -> PickAndPlacePlan:
         """Pick `obj` (a knowledge-base name or ObjectInfo) at `pick` and place it at `place`
         (spot names of the scene, or grasp points / 4x4 grasp frames; default: the scene's
         assignment for the object). start_angle / goal_angle [rad]: fixed, or None for free
-        (the planner chooses and reports it). lock_pivot: the no-pivoting baseline."""
+        (the planner chooses and reports it). lock_pivot: the no-pivoting baseline.
+        switch_threshold [rad/s] and switch_min_duration [s]: the modality switch's threshold
+        and debounce (segments shorter than this merge: a gripper cannot usefully switch
+        modes every planner step)."""
         info = obj if isinstance(obj, ObjectInfo) else self.knowledge[obj]
         pick_name, p_pick, f_pick, pick_support = self._resolve(info, pick, "pick")
         place_name, p_place, f_place, place_support = self._resolve(info, place, "place")
@@ -239,7 +244,8 @@ class Planner:
             held, info.name, p_pick, f_pick, p_place, f_place, start_angle, goal_angle,
             lock_pivot, pick_support, place_support, q0)
         traj = Trajectory.from_core(res.trajectory)
-        events = modality_switch(traj, switch_threshold) if res.success else []
+        events = (modality_switch(traj, switch_threshold, switch_min_duration)
+                  if res.success else [])
         t = res.timings
         steps = max(t.steps, 1)
         timings = {"steps": t.steps, "kinematics_us_per_step": t.kinematics_us / steps,

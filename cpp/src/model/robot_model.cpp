@@ -317,6 +317,14 @@ Eigen::VectorXd RobotModel::velocityLimits() const {
   return v;
 }
 
+std::vector<int> RobotModel::fingerBodies() const {
+  std::vector<int> out;
+  for (int b = 0; b < numBodies(); ++b)
+    for (const std::string& fj : options_.finger_joints)
+      if (bodies_[b].joint_name == fj) out.push_back(b);
+  return out;
+}
+
 void RobotModel::setGripperOpening(double opening) {
   if (!std::isfinite(opening) || opening < 0.0 || opening > options_.max_gripper_opening)
     throw InputError("gripper opening " + std::to_string(opening) + " m is outside [0, " +

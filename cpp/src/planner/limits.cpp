@@ -27,7 +27,8 @@ void jointVelocityBounds(const StepContext& ctx, const JointLimitsOptions& optio
       const double q = ctx.data.q[i];
       lo = std::max(lo, options.position_gain * (j.lower + options.position_margin - q) / ctx.dt);
       hi = std::min(hi, options.position_gain * (j.upper - options.position_margin - q) / ctx.dt);
-      if (lo > hi) lo = hi = 0.5 * (lo + hi);  // outside the limits: move back inside
+      if (lo > hi)  // outside the limits: move back inside, within the velocity limit
+        lo = hi = std::clamp(0.5 * (lo + hi), -vmax, vmax);
     }
     if (locked.size() == ctx.model.dof() && locked[i]) lo = hi = 0.0;
     lb[i] = lo;

@@ -51,6 +51,9 @@ struct MotionPlanner::Impl {
 };
 
 namespace {
+// How deep an ignored pair may penetrate in the verification pass [m].
+constexpr double kIgnoredPenetration = 2e-3;
+
 // Which environment objects a motion ignores, and for which links.
 class IgnoreRule {
  public:
@@ -142,16 +145,17 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
   Eigen::VectorXd q_out = out.q.empty() ? Eigen::VectorXd::Zero(out.joint_names.size())
                                         : out.q.back();
   Eigen::VectorXd qd_out = Eigen::VectorXd::Zero(out.joint_names.size());
-  auto record = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
-    qd_out.setZero();
+  // Sample k carries q_k and the velocity commanded from t_k on (q_{k+1} = q_k + qd_k dt), so
+  // a switch event derived at the first pivoting sample is sent when the pivoting starts.
+  auto map_q = [&](const Eigen::VectorXd& qq) {
     for (int i = 0; i < n; ++i)
-      if (to_out[i] >= 0) {
-        q_out[to_out[i]] = qq[i];
-        qd_out[to_out[i]] = vv[i];
-      }
-    out.push(t, q_out, qd_out);
+      if (to_out[i] >= 0) q_out[to_out[i]] = qq[i];
   };
-
+  auto set_last_velocity = [&](const Eigen::VectorXd& vv) {
+    Eigen::VectorXd& last = out.qd.back();
+    for (int i = 0; i < n; ++i)
+      if (to_out[i] >= 0) last[to_out[i]] = vv[i];
+  };
   const IgnoreRule ignore(model_, I.env_names, motion);
   auto ignored = [&](const DistancePair& p) { return ignore(I.world, p); };
 
@@ -185,8 +189,8 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
   bool warm = false;
   result.min_distance = std::numeric_limits<double>::infinity();
   if (out.empty()) {
-    forwardKinematics(model_, I.data, q);
-    record(q, I.qd);
+    map_q(q);
+    out.push(t, q_out, qd_out);
   }
 
   for (int step = 0; step <= options_.max_steps; ++step) {
@@ -245,7 +249,9 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
         I.row += p.n_W.transpose() * I.Jb;
       }
       const double lo = -options_.damper_gain / options_.dt * (p.distance - margin);
-      if (I.row.squaredNorm() < 1e-18) continue;  // no dof moves this pair
+      for (int i = 0; i < n; ++i)
+        if (I.locked[i]) I.row[i] = 0.0;  // a locked dof cannot help keep the distance
+      if (I.row.squaredNorm() < 1e-18) continue;  // no free dof moves this pair
       I.builder.addRow(I.row, lo, std::numeric_limits<double>::infinity());
       ++used_pairs;
     }
@@ -274,9 +280,11 @@ MotionResult MotionPlanner::plan(const Motion& motion, Eigen::VectorXd& q, Traje
     // Integrate (locked dofs exactly still, whatever the solver's tolerance).
     for (int i = 0; i < n; ++i)
       if (I.locked[i]) I.qd[i] = 0.0;
+    set_last_velocity(I.qd);
     q += I.qd * options_.dt;
     t += options_.dt;
-    record(q, I.qd);
+    map_q(q);
+    out.push(t, q_out, qd_out);  // its velocity is set by the next step (0 at the end)
 
     // Stuck: no progress toward the goals for a while (blocked by a limit or an obstacle),
     // or the robot has stopped.
@@ -328,7 +336,9 @@ bool MotionPlanner::verify(const Motion& motion, const std::vector<Eigen::Vector
     I.pairs.clear();
     I.world.computeDistances(options_.influence_distance, I.pairs);
     for (const DistancePair& p : I.pairs) {
-      if (ignore(I.world, p)) continue;
+      // An ignored pair (fingers around the object being grasped, the object on its support)
+      // may touch, but not penetrate deeper than the tolerance.
+      if (ignore(I.world, p) && p.distance >= -kIgnoredPenetration) continue;
       dmin = std::min(dmin, p.distance);
       if (p.distance < 0.0) {
         if (reason)

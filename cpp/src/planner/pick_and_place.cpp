@@ -39,10 +39,14 @@ class Executive {
   Executive(MotionPlanner& planner, const PickAndPlaceRequest& req, PickAndPlaceResult& res)
       : planner_(planner), req_(req), res_(res),
         model0_(planner.model()), env0_(planner.environment()) {}
-  ~Executive() {  // restore the planner
+  ~Executive() {  // restore the planner (it was built from these, so refresh succeeds)
     planner_.mutableModel() = model0_;
     planner_.mutableEnvironment() = env0_;
-    planner_.refresh();
+    try {
+      planner_.refresh();
+    } catch (...) {
+      // unreachable in practice; never throw from a destructor
+    }
   }
 
   void run(const Eigen::VectorXd& q0);
@@ -150,6 +154,36 @@ void Executive::run(const Eigen::VectorXd& q0) {
          "lock_pivot (no pivoting) needs fixed and equal start and goal angles");
     return;
   }
+  auto horizontal = [](const Eigen::Vector3d& f) {
+    return f.allFinite() && std::hypot(f.x(), f.y()) > 1e-6;
+  };
+  if (!req_.p_WPick.allFinite() || !horizontal(req_.forward_pick)) {
+    fail(PlanStatus::InvalidInput, "pick: grasp point not finite or forward direction not "
+                                   "horizontal");
+    return;
+  }
+  if (!req_.p_WPlace.allFinite() || !horizontal(req_.forward_place)) {
+    fail(PlanStatus::InvalidInput, "place: grasp point not finite or forward direction not "
+                                   "horizontal");
+    return;
+  }
+  if (!(req_.object.p_OCog.norm() > 1e-6)) {
+    fail(PlanStatus::InvalidInput, "object '" + req_.object.name +
+                                       "': its CoG coincides with the grasp point, the pivot "
+                                       "constraint has no direction");
+    return;
+  }
+  if (!model().options().pivot_axis_T.isApprox(Eigen::Vector3d::UnitX(), 1e-9)) {
+    fail(PlanStatus::InvalidInput, "pick and place needs the pivot (closing) axis along x of "
+                                   "the tool frame");
+    return;
+  }
+  const std::vector<int> finger_bodies = model().fingerBodies();
+  if (finger_bodies.empty()) {
+    fail(PlanStatus::InvalidInput, "pick and place needs the finger links: give "
+                                   "ModelOptions.finger_joints");
+    return;
+  }
   const Eigen::Isometry3d X_WOpick = graspFrame(req_.p_WPick, req_.forward_pick);
   const Eigen::Isometry3d X_WOplace = graspFrame(req_.p_WPlace, req_.forward_place);
   const Eigen::Vector3d f_place = -X_WOplace.linear().col(1);
@@ -167,14 +201,16 @@ void Executive::run(const Eigen::VectorXd& q0) {
   const int T = model().tipBody();
   const double open = std::min(req_.object.width + req_.open_margin,
                                model().options().max_gripper_opening);
-  const std::vector<std::string> fingers = {"gripper_left_finger_link",
-                                            "gripper_right_finger_link"};
-  auto existing = [&](const std::vector<std::string>& names) {
-    std::vector<std::string> out;
-    for (const auto& n : names)
-      if (model().hasBody(n)) out.push_back(n);
-    return out;
+  // The links the finger joints move, and everything fixed below them (pads, sensors).
+  auto below_a_finger = [&](int b) {
+    for (int k = b; k >= 0; k = model().body(k).parent)
+      for (int f : finger_bodies)
+        if (k == f) return true;
+    return false;
   };
+  std::vector<std::string> fingers;
+  for (int b = 0; b < model().numBodies(); ++b)
+    if (below_a_finger(b)) fingers.push_back(model().body(b).name);
   auto shared = [](auto task) { return std::make_shared<decltype(task)>(std::move(task)); };
 
   // 1. Open and approach the pre-grasp pose: the point pregrasp_distance ahead of the tool
@@ -204,7 +240,7 @@ void Executive::run(const Eigen::VectorXd& q0) {
     m.goals.push_back(shared(OrientationTask(T, pose(q_, T).linear(), opt.gains)));
     if (!req_.object_name.empty()) {
       m.ignore = {req_.object_name};
-      m.ignore_links = existing(fingers);
+      m.ignore_links = fingers;
     }
     if (!move(m)) return;
   }
@@ -223,7 +259,6 @@ void Executive::run(const Eigen::VectorXd& q0) {
     if (e >= 0) objs.erase(objs.begin() + e);
   }
   planner_.refresh();
-  traj.phases.back().holding = true;
   Eigen::VectorXd q(model().dof());
   q << q_, theta0;
   q_ = q;
@@ -280,6 +315,7 @@ void Executive::run(const Eigen::VectorXd& q0) {
   // 8. Release: open, detach, the object stays in the environment at its place.
   const Eigen::Isometry3d X_WO_final = pose(q_, O);
   gripper("release", GripperCommand::Release, open);
+  traj.phases.back().holding = false;  // the fingers open: no grasp mode to switch
   EnvironmentObject placed;
   placed.name = req_.object_name.empty() ? obj : req_.object_name;
   placed.shape = req_.object.shape;
@@ -299,7 +335,7 @@ void Executive::run(const Eigen::VectorXd& q0) {
         T, X.translation() - req_.retreat_distance * X.linear().col(2), opt.gains)));
     m.goals.push_back(shared(OrientationTask(T, X.linear(), opt.gains)));
     m.ignore = {placed.name};
-    m.ignore_links = existing(fingers);
+    m.ignore_links = fingers;
     if (!move(m)) return;
   }
   traj.phases.back().t_end = t_;

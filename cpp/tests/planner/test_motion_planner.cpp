@@ -72,9 +72,9 @@ TEST(MotionPlanner, ReachableGoalConverges) {
   forwardKinematics(m, d, tr.q.back());
   EXPECT_LT((d.X_WB[m.tipBody()].translation() - goal).norm(), 2e-3);
   EXPECT_NEAR(t, tr.t.back(), 1e-12);
-  // the samples integrate the velocities: q_{k+1} = q_k + qd_{k+1} dt
+  // the samples integrate the velocities: q_{k+1} = q_k + qd_k dt (qd_k holds from t_k on)
   for (int k = 0; k + 1 < tr.size(); ++k)
-    ASSERT_LT((tr.q[k + 1] - tr.q[k] - tr.qd[k + 1] * planner.options().dt).norm(), 1e-12);
+    ASSERT_LT((tr.q[k + 1] - tr.q[k] - tr.qd[k] * planner.options().dt).norm(), 1e-12);
   // and respect the velocity limits
   const Eigen::VectorXd vmax = m.velocityLimits();
   for (const auto& qd : tr.qd) ASSERT_TRUE((qd.cwiseAbs().array() <= vmax.array() + 1e-6).all());

@@ -495,7 +495,8 @@ TEST_F(SwitchRuntimePlanned, ThePlannedSamplesFireEachEventAtItsSample) {
   int checked = 0;
   for (std::size_t k = 0; k < at.size(); ++k) {
     // Events whose configuration is new (the robot moves into it): fed exactly, each fires at
-    // its own sample. (Events at a standstill: see the DISABLED_ test below.)
+    // its own sample. (An event inside a planned standstill fires as soon as the standstill
+    // is reached: EventAtAStandstillFiresWhenItsConfigurationIsReached.)
     const int s = c.events[k].sample;
     if (firstOfStandstill(c.robot_q, s) != s) continue;
     EXPECT_EQ(at[k], s) << "event " << k;
@@ -509,13 +510,11 @@ TEST_F(SwitchRuntimePlanned, ThePlannedSamplesFireEachEventAtItsSample) {
             SwitchRuntimeStatus::Finished);
 }
 
-// An event at a sample where the planned robot stands still (the slipping-avoidance event at
-// the first sample of the release, whose configuration equals the last sample of the lowering)
-// is reached as soon as the measured configuration equals it: it must fire by its sample. The
-// runtime breaks ties between identical planned samples toward the earliest, so progress stays
-// at the first sample of the standstill and the event fires only when the robot moves again
-// (at the start of the retreat, 10 samples = 0.5 s late, after the gripper has opened).
-// DISABLED: fails on the current library (see the report); enable when fixed.
+// An event at a sample where the planned robot stands still (e.g. the slipping-avoidance event
+// that starts the held interval, whose configuration equals the samples of the closing grasp)
+// is reached as soon as the measured configuration equals it: it must fire by its sample, not
+// when the robot moves again (the runtime breaks ties between identical planned samples toward
+// the latest; toward the earliest it fired up to 0.5 s late).
 TEST_F(SwitchRuntimePlanned, EventAtAStandstillFiresWhenItsConfigurationIsReached) {
   const PlannedCase& c = deskPlan();
   SwitchRuntime rt(c.robot_q, c.events);
@@ -576,7 +575,7 @@ TEST_F(SwitchRuntimePlanned, SlowerExecutionFiresWhereTheMotionReachesEachEvent)
     const auto at = feed(rt, stream, stamps);
     for (std::size_t k = 0; k < at.size(); ++k) {
       const int s = c.events[k].sample;
-      if (at[k] < 0 || firstOfStandstill(c.robot_q, s) != s) continue;  // see DISABLED_ above
+      if (at[k] < 0 || firstOfStandstill(c.robot_q, s) != s) continue;  // standstill events: tested above
       const Eigen::VectorXd qs = c.robot_q.row(s).transpose();
       // Not before the stream is nearer to the event's configuration than to the previous
       // sample's (half a step), and not after it is at it.
@@ -600,7 +599,7 @@ TEST_F(SwitchRuntimePlanned, NoisyMeasurementsFireEveryEventOnceNearItsSample) {
   const auto at = feed(rt, stream, c.t);
   for (std::size_t k = 0; k < at.size(); ++k) {
     const int s = c.events[k].sample;
-    if (at[k] < 0 || firstOfStandstill(c.robot_q, s) != s) continue;  // see DISABLED_ above
+    if (at[k] < 0 || firstOfStandstill(c.robot_q, s) != s) continue;  // standstill events: tested above
     // It fires where the motion is (within the noise) at the event's configuration.
     const double d = (c.robot_q.row(at[k]) - c.robot_q.row(s)).norm();
     EXPECT_LT(d, 0.02) << "event " << k << " at stream sample " << at[k] << ", planned " << s;

@@ -117,6 +117,8 @@ class RobotModel {
 
   // --- the grasp -----------------------------------------------------------------------------
   const ModelOptions& options() const { return options_; }
+  /// Bodies moved by the finger joints of the options (the finger links).
+  std::vector<int> fingerBodies() const;
   /// Opening between the finger pads [m], 0 <= opening <= max_gripper_opening.
   void setGripperOpening(double opening);
   double gripperOpening() const { return options_.gripper_opening; }

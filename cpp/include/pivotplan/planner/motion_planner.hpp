@@ -62,8 +62,11 @@ struct Motion {
   std::vector<std::shared_ptr<Task>> extra;  ///< Further soft tasks (not checked for reached).
   bool pivot_vertical = true;   ///< Keep a held object vertical (if one is attached).
   bool lock_pivot = false;      ///< Hold the pivot joint still (the no-pivoting baseline).
-  std::vector<std::string> ignore;  ///< Environment objects not avoided in this motion.
-  /// Robot links that may touch `ignore`d objects only (others still avoid them): empty = all.
+  /// Environment objects not avoided in this motion (the verification pass still rejects a
+  /// penetration deeper than 2 mm).
+  std::vector<std::string> ignore;
+  /// The links (or the object) that may touch the `ignore`d objects; the others still avoid
+  /// them. Empty: every link may (the whole robot ignores them).
   std::vector<std::string> ignore_links;
 };
 

@@ -38,7 +38,9 @@ class SwitchRuntime {
   SwitchRuntime(Eigen::MatrixXd planned_q, std::vector<SwitchEvent> events,
                 const SwitchRuntimeOptions& options = {});
   /// One measurement: t [s] and q (planned_q.cols() entries). Emits at most one event per call
-  /// (the earliest not yet fired that the progress has reached).
+  /// (the earliest not yet fired that the progress has reached); when the progress passes
+  /// several at once, the others fire on the following calls, one per call, in order (at the
+  /// 500 Hz control rate, 2 ms apart).
   SwitchRuntimeOutput update(double t, const Eigen::Ref<const Eigen::VectorXd>& q);
   /// Back to the start of the plan.
   void reset();
