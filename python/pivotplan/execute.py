@@ -17,7 +17,8 @@ import numpy as np
 @dataclass
 class ExecutionReport:
     dropped: bool
-    drop_time: float             # [s] from the grasp, nan if not dropped
+    drop_time: float             # [s] from the start of the motion (negative: while the grasp
+                                 # settled), nan if not dropped
     max_vertical_error: float    # [rad] object axis from the vertical while pivoting
     max_relative_error: float    # [rad] object turn relative to the fingers while holding
     max_slip: float              # [m] translational slip
@@ -44,7 +45,8 @@ def _hermite(t: np.ndarray, q: np.ndarray, ts: np.ndarray) -> np.ndarray:
 
 def simulate_plan(plan, robot=None, config=None, rate: float = 200.0, settle: float = 1.0,
                   seed: int = 1, dynamic: bool = False,
-                  min_mode_duration: float = 0.25) -> ExecutionReport:
+                  min_mode_duration: float = 0.25,
+                  true_mu: float | None = None) -> ExecutionReport:
     """Run the held part of `plan` (a successful PickAndPlacePlan) in the GraspSim.
 
     robot: the RobotModel the plan was made for (default robot if None); config: a
@@ -82,7 +84,8 @@ def simulate_plan(plan, robot=None, config=None, rate: float = 200.0, settle: fl
     for e in modality_switch(tr, min_duration=min_mode_duration):
         te = max(e.t - t0, 0.0) + settle
         events.append((te, "pivot" if e.mode.name == "GripperPivoting" else sa, 0.0))
-    sim = config.make_sim(obj, seed=seed)
+    sim = config.make_sim(obj, seed=seed) if true_mu is None else \
+        config.make_sim(obj, seed=seed, mu=float(true_mu))
     ctrl = config.make_controller(obj)
     duration = times[-1]
     log = sim.run(ctrl, motion, events, duration, pivot0, force)
