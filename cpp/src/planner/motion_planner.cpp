@@ -327,51 +327,79 @@ bool MotionPlanner::verify(const Motion& motion, const std::vector<Eigen::Vector
   }
   KinematicsData a(model_), b(model_);
   double dmin = std::numeric_limits<double>::infinity();
-  auto check = [&](const Eigen::VectorXd& q, std::size_t k) {
+  auto fail = [&](const DistancePair& p, std::size_t k) {
+    if (reason)
+      *reason = motion.name + ": verification found " + I.world.geometryName(p.a) +
+                " penetrating " + I.world.geometryName(p.b) + " by " +
+                std::to_string(-p.distance) + " m near sample " + std::to_string(k);
+    return false;
+  };
+  // Pairs closer than the influence distance at a sample: bodies and clearance (an ignored
+  // pair - fingers around the object being grasped, the object on its support - may touch but
+  // not penetrate deeper than the tolerance, so its clearance counts the tolerance too).
+  struct Near {
+    int body_a, body_b;
+    double clearance;
+  };
+  std::vector<Near> near;
+  auto exact = [&](const Eigen::VectorXd& q, std::size_t k, bool keep) {
     forwardKinematics(model_, I.data, q);
     I.world.update(I.data);
-    // Fast path: nothing touches at all (a broadphase-pruned boolean query).
-    if (!I.world.anyCollision(0.0)) return true;
-    // Something touches: exact distances, the motion's ignore rules, name the pair.
     I.pairs.clear();
     I.world.computeDistances(options_.influence_distance, I.pairs);
+    if (keep) near.clear();
     for (const DistancePair& p : I.pairs) {
-      // An ignored pair (fingers around the object being grasped, the object on its support)
-      // may touch, but not penetrate deeper than the tolerance.
-      if (ignore(I.world, p) && p.distance >= -kIgnoredPenetration) continue;
-      dmin = std::min(dmin, p.distance);
-      if (p.distance < 0.0) {
-        if (reason)
-          *reason = motion.name + ": verification found " + I.world.geometryName(p.a) +
-                    " penetrating " + I.world.geometryName(p.b) + " by " +
-                    std::to_string(-p.distance) + " m near sample " + std::to_string(k);
-        return false;
-      }
+      const bool ignored = ignore(I.world, p);
+      if (p.distance < (ignored ? -kIgnoredPenetration : 0.0)) return fail(p, k);
+      if (!ignored) dmin = std::min(dmin, p.distance);
+      if (keep)
+        near.push_back({p.body_a, p.body_b, p.distance + (ignored ? kIgnoredPenetration : 0.0)});
     }
     return true;
   };
-  for (std::size_t k = 0; k < samples.size(); ++k) {
-    if (k == 0) {
-      if (!check(samples[0], 0)) return false;
-      continue;
-    }
+  // Between samples: the cheap boolean query first, exact distances only on contact.
+  auto touching = [&](const Eigen::VectorXd& q, std::size_t k) {
+    forwardKinematics(model_, I.data, q);
+    I.world.update(I.data);
+    return !I.world.anyCollision(0.0) || exact(q, k, false);
+  };
+  // Over a segment body i's points move at most moved[i]: a pair's distance changes by at most
+  // moved[a] + moved[b] (environment: 0). If every pair near the segment's start is clear by
+  // more than that, and pairs farther than the influence distance cannot close it, nothing
+  // touches inside (conservative advancement). Otherwise check points no more than max_step of
+  // motion apart.
+  constexpr double kSafety = 1.1;  // the chord underestimates arcs slightly
+  std::vector<double> moved(model_.numBodies(), 0.0);
+  if (samples.empty()) return true;
+  if (!exact(samples[0], 0, true)) return false;
+  for (std::size_t k = 1; k < samples.size(); ++k) {
     forwardKinematics(model_, a, samples[k - 1]);
     forwardKinematics(model_, b, samples[k]);
-    double moved = 0.0;  // bound on any point's displacement over the segment [m]
+    double most = 0.0;
     for (int i = 0; i < model_.numBodies(); ++i) {
+      moved[i] = 0.0;
       if (!has_geometry[i]) continue;
       const double dp = (b.X_WB[i].translation() - a.X_WB[i].translation()).norm();
       const double dth =
           Eigen::AngleAxisd(b.X_WB[i].linear() * a.X_WB[i].linear().transpose()).angle();
-      moved = std::max(moved, dp + radius[i] * dth);
+      moved[i] = kSafety * (dp + radius[i] * dth);
+      most = std::max(most, moved[i]);
     }
-    const int sub = std::max(1, static_cast<int>(std::ceil(moved / max_step)));
-    for (int s = 1; s <= sub; ++s) {
-      const double u = static_cast<double>(s) / sub;
-      if (!check((1 - u) * samples[k - 1] + u * samples[k], k)) return false;
+    bool clear = 2.0 * most < options_.influence_distance;
+    for (const Near& p : near) {
+      if (!clear) break;
+      clear = p.clearance > moved[p.body_a] + (p.body_b >= 0 ? moved[p.body_b] : 0.0);
     }
+    if (!clear) {
+      const int sub = std::max(1, static_cast<int>(std::ceil(most / max_step)));
+      for (int s = 1; s < sub; ++s) {
+        const double u = static_cast<double>(s) / sub;
+        if (!touching((1 - u) * samples[k - 1] + u * samples[k], k)) return false;
+      }
+    }
+    if (!exact(samples[k], k, true)) return false;
   }
-  if (min_distance) *min_distance = dmin;  // +inf when nothing came near enough to look
+  if (min_distance) *min_distance = dmin;  // +inf if nothing came within the influence distance
   return true;
 }
 

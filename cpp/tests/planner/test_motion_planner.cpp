@@ -214,3 +214,36 @@ TEST(MotionPlanner, UnreachableGoalFailsWithoutThrowing) {
   EXPECT_FALSE(r.ok());
   for (const auto& qs : tr.q) ASSERT_LE(qs[m.jointIndex("elbow_joint")], M_PI);
 }
+
+// The verification pass interpolates: two samples both clear of a thin wall, with the gripper
+// passing through it in between, are rejected; the same jump far from the wall is accepted.
+TEST(MotionPlanner, VerificationCatchesAContactBetweenSamples) {
+  Environment env = test::floorOnly();
+  EnvironmentObject wall;
+  wall.name = "wall";
+  wall.shape = Shape::box(0.01, 1.0, 0.4);
+  wall.X_WS.translation() = Eigen::Vector3d(0.75, 0.1, 0.85);  // across the tool's path
+  env.objects.push_back(wall);
+  MotionPlanner planner(test::robot(), env, fastOptions());
+  const RobotModel& m = planner.model();
+  Eigen::VectorXd q0 = test::startQ(m), q1 = q0;  // the tool at x = 0.60
+  q1[0] += 0.30;                                  // base 0.3 m forward: the tool at x = 0.90
+  ASSERT_GT(planner.minimumDistance(q0), 0.0);  // both ends are clear
+  ASSERT_GT(planner.minimumDistance(q1), 0.0);
+  Motion motion;
+  motion.name = "jump";
+  double dmin = 0.0;
+  std::string why;
+  EXPECT_FALSE(planner.verify(motion, {q0, q1}, 0.005, &dmin, &why));
+  EXPECT_NE(why.find("wall"), std::string::npos) << why;
+  EXPECT_NE(why.find("jump"), std::string::npos) << why;
+  // Ignoring the wall lets the robot touch it, not pass through it.
+  motion.ignore = {"wall"};
+  EXPECT_FALSE(planner.verify(motion, {q0, q1}, 0.005, &dmin, &why));
+  motion.ignore.clear();
+  // The same jump away from the wall is fine.
+  Eigen::VectorXd q2 = q0, q3 = q1;
+  q2[1] = q3[1] = 2.0;  // 2 m to the side of the wall
+  EXPECT_TRUE(planner.verify(motion, {q2, q3}, 0.005, &dmin, &why)) << why;
+  EXPECT_GT(dmin, 0.0);
+}

@@ -124,12 +124,14 @@ class MotionPlanner {
   /// pair in `pair` if given. For the verification pass.
   double minimumDistance(const Eigen::VectorXd& q, std::string* pair = nullptr);
 
-  /// The verification pass for samples planned by one motion (same ignore rules): interpolates
-  /// between consecutive samples so that no point of any link or of the object moves more than
-  /// `max_step` [m], and at each point checks for contact (a boolean broadphase query first;
-  /// exact distances only where something touches). Returns true if nothing that the motion
-  /// does not ignore touches or penetrates; otherwise `reason` names the pair and the sample.
-  /// `min_distance` gets the smallest exact distance computed [m] (+inf if nothing touched).
+  /// The verification pass for samples planned by one motion (same ignore rules): exact
+  /// distances at every sample; between two samples, where neither end is clear by more than
+  /// twice the largest displacement of any point of any link or of the object, also at
+  /// interpolated points no more than `max_step` [m] of motion apart (conservative advancement:
+  /// elsewhere nothing can touch). Returns true if nothing that the motion does not ignore
+  /// touches or penetrates (ignored pairs may touch, not penetrate deeper than 2 mm); otherwise
+  /// `reason` names the pair and the sample. `min_distance` gets the smallest distance seen
+  /// over the pairs that must not touch [m] (+inf if none came within the influence distance).
   bool verify(const Motion& motion, const std::vector<Eigen::VectorXd>& samples,
               double max_step, double* min_distance, std::string* reason);
 
