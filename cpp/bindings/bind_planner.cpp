@@ -111,6 +111,8 @@ void bind_planner(py::module_& m) {
       .def_readwrite("dt", &PlannerOptions::dt, "Step length [s].")
       .def_readwrite("max_steps", &PlannerOptions::max_steps, "Step budget per motion.")
       .def_readwrite("solver", &PlannerOptions::solver, "QP backend name ('' = default).")
+      .def_readwrite("qp_tolerance", &PlannerOptions::qp_tolerance,
+                     "ProxQP's absolute tolerance on the joint velocities [rad/s, m/s].")
       .def_readwrite("gains", &PlannerOptions::gains, "CartesianGains.")
       .def_readwrite("limits", &PlannerOptions::limits, "JointLimitsOptions.")
       .def_readwrite("goal_weight", &PlannerOptions::goal_weight, "Weight of the goals [-].")

@@ -791,6 +791,14 @@ class PlannerOptions:
     def pivot_weight(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
+    def qp_tolerance(self) -> float:
+        """
+        ProxQP's absolute tolerance on the joint velocities [rad/s, m/s].
+        """
+    @qp_tolerance.setter
+    def qp_tolerance(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
+        ...
+    @property
     def security_margin(self) -> float:
         """
         Distance kept by the robot links [m].

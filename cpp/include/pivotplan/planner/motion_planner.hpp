@@ -38,6 +38,7 @@ struct PlannerOptions {
   double dt = 0.05;                 ///< Step length [s].
   int max_steps = 800;              ///< Per motion.
   std::string solver = "";          ///< QP backend ("" = default, see makeQpSolver).
+  double qp_tolerance = 1e-7;       ///< ProxQP's absolute tolerance [rad/s, m/s].
   CartesianGains gains;             ///< Cartesian goals' gain, caps and tolerances.
   JointLimitsOptions limits;        ///< Joint limits as velocity bounds.
   double goal_weight = 1.0;         ///< Weight of the goals [-].

@@ -125,7 +125,9 @@ struct ProxqpSolver::Impl {
         qp->settings.initial_guess =
             use_previous ? pq::InitialGuessStatus::WARM_START_WITH_PREVIOUS_RESULT
                          : pq::InitialGuessStatus::NO_INITIAL_GUESS;
-        qp->update(p.H, p.g, Aeq, b, C, l, u, lb_box, ub_box, opts.update_preconditioner);
+        // A cold solve always rescales, so a sequence started cold is reproducible.
+        qp->update(p.H, p.g, Aeq, b, C, l, u, lb_box, ub_box,
+                   opts.update_preconditioner || !warm);
       }
       row_kind = kind;
       if (use_previous) {
