@@ -2,33 +2,21 @@
 // operator new / delete with counting versions.
 #include <gtest/gtest.h>
 
+#include "../common/allocation_counter.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
 #include "pivotplan/control/slip_controller.hpp"
 
-namespace {
-std::atomic<long> g_allocs{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocs;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-
 using namespace pivotplan;
 
 TEST(ControlNoAlloc, CountingAllocatorWorks) {
-  const long before = g_allocs;
+  const long before = test::g_allocations;
   void* v = ::operator new(16);  // a direct call cannot be elided
   ::operator delete(v);
-  EXPECT_EQ(g_allocs - before, 1);
+  EXPECT_EQ(test::g_allocations - before, 1);
 }
 
 TEST(ControlNoAlloc, StepAndModeCommandsDoNotAllocate) {
@@ -38,7 +26,7 @@ TEST(ControlNoAlloc, StepAndModeCommandsDoNotAllocate) {
   Wrench w0, w1;
   w0 << 4, 0.3, 2.0, 0.004, 0, 0;
   w1 << -4, 0.3, 2.0, 0.003, 0, 0;
-  const long before = g_allocs;
+  const long before = test::g_allocations;
   c.grasp(6.0);
   for (int i = 0; i < 1000; ++i) c.step(w0, w1, 0.002);
   c.startSlipAvoidance(false);
@@ -54,5 +42,5 @@ TEST(ControlNoAlloc, StepAndModeCommandsDoNotAllocate) {
   c.release();
   for (int i = 0; i < 500; ++i) c.step(w0, w1, 0.002);
   c.open();
-  EXPECT_EQ(g_allocs - before, 0);
+  EXPECT_EQ(test::g_allocations - before, 0);
 }

@@ -1,23 +1,14 @@
 // forwardKinematics and the Jacobians must not allocate once the KinematicsData exists.
 #include <gtest/gtest.h>
 
+#include "../common/allocation_counter.hpp"
+
 #include <atomic>
 #include <cstdlib>
 #include <new>
 
 #include "pivotplan/model/kinematics.hpp"
 #include "test_util.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace pivotplan;
 
@@ -29,7 +20,7 @@ TEST(KinematicsNoAlloc, ForwardKinematicsAndJacobians) {
   Eigen::Matrix<double, 3, Eigen::Dynamic> Jv(3, model.dof());
   Eigen::VectorXd q = Eigen::VectorXd::Constant(model.dof(), 0.3);
   forwardKinematics(model, data, q);  // warm up
-  const long before = g_allocations.load();
+  const long before = test::g_allocations.load();
   for (int i = 0; i < 100; ++i) {
     q[0] += 0.01;
     forwardKinematics(model, data, q);
@@ -38,5 +29,5 @@ TEST(KinematicsNoAlloc, ForwardKinematicsAndJacobians) {
       linearJacobianWorld(model, data, b, Eigen::Vector3d(1, 0, 0), Jv);
     }
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::g_allocations.load() - before, 0);
 }

@@ -6,6 +6,8 @@
 // This binary overrides the global operator new to count allocations.
 #include <gtest/gtest.h>
 
+#include "../common/allocation_counter.hpp"
+
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
@@ -20,17 +22,6 @@
 #include "pivotplan/planner/pick_and_place.hpp"
 #include "pivotplan/switching/modality_switch.hpp"
 #include "pivotplan/switching/switch_runtime.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace pivotplan;
 
@@ -690,7 +681,7 @@ TEST_F(SwitchRuntimePlanned, UpdateDoesNotAllocate) {
   Eigen::VectorXd far = stream[0];
   far[0] += 5.0;
   int fired = 0;
-  const long before = g_allocations.load();
+  const long before = test::g_allocations.load();
   for (std::size_t i = 0; i < stream.size(); ++i) {
     fired += rt.update(c.t[i], stream[i]).fired;
     rt.update(c.t[i], bad);
@@ -701,7 +692,7 @@ TEST_F(SwitchRuntimePlanned, UpdateDoesNotAllocate) {
   Eigen::Matrix<double, 9, 1> fixed = stream[0];
   if (c.robot_q.cols() == 9) rt.update(0.0, fixed);
   rt.update(0.0, Eigen::Map<const Eigen::VectorXd>(stream[0].data(), stream[0].size()));
-  const long allocs = g_allocations.load() - before;
+  const long allocs = test::g_allocations.load() - before;
   EXPECT_EQ(allocs, 0);
   EXPECT_EQ(fired, static_cast<int>(c.events.size()));
 }
