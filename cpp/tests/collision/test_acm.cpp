@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/expect_input_error.hpp"
+
 #include "pivotplan/collision/allowed_collision_matrix.hpp"
 #include "pivotplan/collision/collision_world.hpp"
 #include "pivotplan/common/error.hpp"
@@ -166,12 +168,9 @@ TEST(Acm, ObjectAllowedAgainstFingersNotBase) {
 
 TEST(Acm, BadInput) {
   EXPECT_THROW(AllowedCollisionMatrix::fromString("version: 2\npairs: []\n", "f.yaml"), InputError);
-  try {
-    AllowedCollisionMatrix::fromString("version: 1\npairs:\n  - [a, b, sometimes]\n", "f.yaml");
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("f.yaml:3"), std::string::npos) << e.what();
-  }
+  pivotplan::test::expectInputError(
+      [] { AllowedCollisionMatrix::fromString("version: 1\npairs:\n  - [a, b, sometimes]\n", "f.yaml"); },
+      "f.yaml:3");
   EXPECT_THROW(AllowedCollisionMatrix::fromString("version: 1\npairs:\n  - [a, b]\n"), InputError);
   EXPECT_THROW(AllowedCollisionMatrix::fromString("pairs: []\n"), InputError);
   EXPECT_THROW(AllowedCollisionMatrix::load("/nonexistent/acm.yaml"), InputError);

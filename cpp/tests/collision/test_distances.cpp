@@ -1,6 +1,8 @@
 // Distances of the collision world against closed forms (no FCL in the references).
 #include <gtest/gtest.h>
 
+#include "../common/expect_input_error.hpp"
+
 #include "pivotplan/collision/collision_world.hpp"
 #include "pivotplan/common/error.hpp"
 #include "test_util.hpp"
@@ -245,12 +247,8 @@ TEST(Distances, BadInput) {
                InputError);
   Eigen::Isometry3d X = pose(Vector3d::Zero());
   X.translation().x() = std::nan("");
-  try {
-    w.world.addEnvironmentObject("nanpose", Shape::sphere(0.1), X);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("nanpose"), std::string::npos);
-  }
+  pivotplan::test::expectInputError([&] { w.world.addEnvironmentObject("nanpose", Shape::sphere(0.1), X); },
+                         "nanpose");
   EXPECT_THROW(w.world.geometryName(99), InputError);
   EXPECT_THROW(w.world.geometryIndex("nope"), InputError);
 }

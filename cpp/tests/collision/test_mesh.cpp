@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "../common/expect_input_error.hpp"
+
 #include "pivotplan/collision/collision_world.hpp"
 #include "pivotplan/common/error.hpp"
 #include "test_util.hpp"
@@ -147,32 +149,19 @@ TEST(Mesh, NonConvexStlBecomesBvhWithCorrectDistance) {
 
 TEST(Mesh, MissingOrMalformedFileNamesTheFile) {
   const std::string missing = "/nonexistent/dir/gone.stl";
-  try {
-    World w(meshXml(missing), CollisionWorldOptions::MeshMode::Auto);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("'body'"), std::string::npos) << e.what();
-  }
+  pivotplan::test::expectInputError([&] { World w(meshXml(missing), CollisionWorldOptions::MeshMode::Auto); },
+                         {missing, "'body'"});
   const std::string bad = tmp() + "garbage.stl";
   {
     std::ofstream f(bad);
     f << "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 zz\n";
   }
-  try {
-    World w(meshXml(bad), CollisionWorldOptions::MeshMode::Auto);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
-  }
+  pivotplan::test::expectInputError([&] { World w(meshXml(bad), CollisionWorldOptions::MeshMode::Auto); },
+                         bad);
   // Environment meshes too.
   World w("<box size=\"0.4 0.6 0.2\"/>", CollisionWorldOptions::MeshMode::Auto);
-  try {
-    w.world.addEnvironmentObject("shelf_mesh", Shape::mesh(bad), pose(Vector3d::Zero()));
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("shelf_mesh"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
-  }
+  pivotplan::test::expectInputError(
+      [&] { w.world.addEnvironmentObject("shelf_mesh", Shape::mesh(bad), pose(Vector3d::Zero())); },
+      {"shelf_mesh", bad});
   std::remove(bad.c_str());
 }

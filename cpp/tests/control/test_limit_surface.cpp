@@ -2,6 +2,8 @@
 // integral, and the minimum normal force on the boundary.
 #include <gtest/gtest.h>
 
+#include "../common/expect_input_error.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -156,12 +158,7 @@ TEST(LimitSurface, MinNormalForcePutsWrenchOnTheIntegralBoundary) {
 }
 
 TEST(LimitSurface, BadInputNamesParameter) {
-  try {
-    LimitSurface ls(0.0);
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("k"), std::string::npos);
-  }
+  pivotplan::test::expectInputError([] { LimitSurface ls(0.0); }, "k");
   EXPECT_THROW(LimitSurface(-2.0), InputError);
   EXPECT_THROW(LimitSurface(std::nan("")), InputError);
   EXPECT_THROW(LimitSurface(4.0, 3), InputError);

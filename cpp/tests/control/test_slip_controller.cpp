@@ -2,6 +2,8 @@
 // machine, the dynamic part's saturation, faults, bad parameters.
 #include <gtest/gtest.h>
 
+#include "../common/expect_input_error.hpp"
+
 #include <cmath>
 #include <limits>
 
@@ -185,12 +187,7 @@ TEST(SlipController, DynamicPartRisesOnSlipAndIsSaturated) {
 
 TEST(SlipController, BadParametersAreNamed) {
   auto expectNamed = [](const SlipControllerParams& p, const std::string& name) {
-    try {
-      SlipController c(p);
-      ADD_FAILURE() << name;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-    }
+    pivotplan::test::expectInputError([&] { SlipController c(p); }, name);
   };
   SlipControllerParams p = params();
   p.mu = 0;

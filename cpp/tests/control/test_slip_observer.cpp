@@ -2,6 +2,8 @@
 // with a known velocity; no drift while sticking; bad parameters.
 #include <gtest/gtest.h>
 
+#include "../common/expect_input_error.hpp"
+
 #include <cmath>
 #include <random>
 
@@ -122,12 +124,7 @@ TEST(SlipObserver, NonFiniteInputLeavesStateUnchanged) {
 
 TEST(SlipObserver, BadParametersAreNamed) {
   auto expectNamed = [](SlipObserverParams p, const char* name) {
-    try {
-      SlipObserver o(p);
-      ADD_FAILURE() << name;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-    }
+    pivotplan::test::expectInputError([&] { SlipObserver o(p); }, name);
   };
   SlipObserverParams p = params();
   p.inertia = -1;

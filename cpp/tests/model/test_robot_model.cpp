@@ -1,6 +1,8 @@
 // Robot model structure and bad input.
 #include <gtest/gtest.h>
 
+#include "../common/expect_input_error.hpp"
+
 #include <cmath>
 #include <fstream>
 
@@ -12,18 +14,9 @@ using namespace pivotplan;
 using pivotplan::test::dataFile;
 using pivotplan::test::defaultRobot;
 
-namespace {
-// Runs f, expects InputError whose message contains `needle`.
-template <class F>
-void expectInputError(F f, const std::string& needle) {
-  try {
-    f();
-    ADD_FAILURE() << "no exception, expected one mentioning '" << needle << "'";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
-  }
-}
+using pivotplan::test::expectInputError;
 
+namespace {
 const char* kTwoLink = R"(<robot name="two">
   <link name="a"/><link name="b"/><link name="c"/>
   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/>

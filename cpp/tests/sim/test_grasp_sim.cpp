@@ -3,6 +3,8 @@
 // scripted motions, pivoting through 90 degrees, bad input.
 #include <gtest/gtest.h>
 
+#include "../common/expect_input_error.hpp"
+
 #include <cmath>
 #include <random>
 
@@ -195,12 +197,8 @@ TEST(GraspSim, PivotingKeepsTheObjectVerticalWhileTheGripperTurns90Degrees) {
 
 TEST(GraspSim, BadInputIsNamed) {
   auto expectNamed = [](GraspSimParams sp, GraspObject o, const std::string& name) {
-    try {
-      GraspSim s(sp, o, GripperModelParams{}, TactileSensorParams{});
-      ADD_FAILURE() << name;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-    }
+    pivotplan::test::expectInputError([&] { GraspSim s(sp, o, GripperModelParams{}, TactileSensorParams{}); },
+                           name);
   };
   GraspObject o;
   GraspSimParams sp;

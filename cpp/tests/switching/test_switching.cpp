@@ -6,6 +6,8 @@
 // This binary overrides the global operator new to count allocations.
 #include <gtest/gtest.h>
 
+#include "../common/expect_input_error.hpp"
+
 #include "../common/allocation_counter.hpp"
 
 #include <atomic>
@@ -327,12 +329,8 @@ TEST(DeriveSwitchEvents, BadInputThrowsInputError) {
   EXPECT_THROW(deriveSwitchEvents(t, v, h, opts(0.01, -0.1)), InputError);
   EXPECT_THROW(deriveSwitchEvents(t, v, h, opts(0.01, nan)), InputError);
   // The message names the sample.
-  try {
-    deriveSwitchEvents({0, 0.1, 0.05, 0.2}, v, h, opts(0.01));
-    FAIL();
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("2"), std::string::npos) << e.what();
-  }
+  pivotplan::test::expectInputError([&] { deriveSwitchEvents({0, 0.1, 0.05, 0.2}, v, h, opts(0.01)); },
+                         "2");
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -2,6 +2,8 @@
 // enumeration, KKT conditions with recovered multipliers; infeasibility, bad input, warm starts.
 #include <gtest/gtest.h>
 
+#include "../../common/expect_input_error.hpp"
+
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -181,14 +183,8 @@ TEST(QpProblem, ViolationIsTheWorstRowOrBound) {
 TEST(QpFactory, NamesDefaultAndUnknown) {
   EXPECT_EQ(qpSolverNames().front(), defaultQpSolverName());
   for (const auto& name : qpSolverNames()) EXPECT_EQ(makeQpSolver(name)->name(), name);
-  try {
-    makeQpSolver("gurobi");
-    FAIL() << "no InputError";
-  } catch (const InputError& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("gurobi"), std::string::npos) << what;
-    for (const auto& name : qpSolverNames()) EXPECT_NE(what.find(name), std::string::npos) << what;
-  }
+  const std::string what = pivotplan::test::expectInputError([] { makeQpSolver("gurobi"); }, "gurobi");
+  for (const auto& name : qpSolverNames()) EXPECT_NE(what.find(name), std::string::npos) << what;
   EXPECT_STREQ(to_string(QpStatus::Infeasible), "infeasible");
   EXPECT_STREQ(to_string(QpStatus::Solved), "solved");
 }
