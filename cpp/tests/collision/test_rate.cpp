@@ -1,12 +1,17 @@
-// The planner's collision row: d(distance)/dt = n_W . (v_B - v_A), with v the velocities of the
-// witness points from linearJacobianWorld, against central finite differences of the distance
-// when the default robot (with an object) moves along random joint velocities.
+// The planner's collision row: the row CollisionLimit::addRows emits (d(distance)/dt =
+// n_W . (v_B - v_A), v the velocities of the witness points), dotted with random joint
+// velocities, against central finite differences of the distance when the default robot (with an
+// object) moves along them; with locked dofs, against the motion of the free dofs only. Its lower
+// bound is the velocity damper of collision_limit.hpp with the margin of the pair's kind.
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
 
 #include "pivotplan/collision/collision_world.hpp"
 #include "pivotplan/model/default_robot.hpp"
+#include "pivotplan/planner/collision_limit.hpp"
+#include "pivotplan/planner/qp_builder.hpp"
 #include "test_util.hpp"
 
 using namespace pivotplan;
@@ -42,10 +47,14 @@ TEST(DistanceRate, MatchesFiniteDifferencesOnDefaultRobot) {
   std::normal_distribution<double> normal(0.0, 1.0);
   Eigen::VectorXd q0(model.dof());
   q0 << 0.1, -0.05, 0.05, 0.0, -1.2, 1.4, -1.8, -1.57, 0.0, 0.3;
-  const double h = 5e-4;  // GJK distances carry ~1e-7 m noise (cylinders): keep FD above it
+  const double h = 5e-4;   // GJK distances carry ~1e-7 m noise (cylinders): keep FD above it
+  const double dt = 0.05;  // step length [s] of the damper bound
+  const CollisionLimitOptions options{};
+  CollisionLimit limit(model, options);
   std::vector<DistancePair> pairs;
   Eigen::Matrix<double, 3, Eigen::Dynamic> JA(3, model.dof()), JB(3, model.dof());
-  int checked = 0, env_pairs = 0, self_pairs = 0, penetrating = 0, kinks = 0;
+  int checked = 0, env_pairs = 0, self_pairs = 0, penetrating = 0, kinks = 0, no_row = 0;
+  int locked_checked = 0, object_env_pairs = 0;
   for (int trial = 0; trial < 12; ++trial) {
     Eigen::VectorXd q = q0;
     for (int i = 3; i < model.dof(); ++i) q[i] += 0.4 * normal(rng);
@@ -62,18 +71,16 @@ TEST(DistanceRate, MatchesFiniteDifferencesOnDefaultRobot) {
         ++penetrating;
         continue;
       }
-      // The planner's row.
-      forwardKinematics(model, data, q);
-      linearJacobianWorld(model, data, p.body_a, p.p_WA, JA);
-      Vector3d vB = Vector3d::Zero();
-      if (p.body_b >= 0) {
-        linearJacobianWorld(model, data, p.body_b, p.p_WB, JB);
-        vB = JB * qd;
-      }
-      const double rate = p.n_W.dot(vB - JA * qd);
-      // Finite differences of the same pair's distance.
+      // Every third trial locks the base (x, y, yaw): the row's base columns must then be
+      // zero, so its rate is that of the motion of the other dofs.
+      const bool lock_base = trial % 3 == 2;
+      Eigen::VectorXi locked = Eigen::VectorXi::Zero(model.dof());
+      if (lock_base) locked.head(3).setOnes();
+      const Eigen::VectorXd qd_free =
+          (locked.array() == 0).cast<double>().matrix().cwiseProduct(qd);
+      // Finite differences of the pair's distance along the free motion.
       auto dist = [&](double s) {
-        forwardKinematics(model, data, q + s * qd);
+        forwardKinematics(model, data, q + s * qd_free);
         world.update(data);
         return world.pairDistance(p.a, p.b).distance;
       };
@@ -81,6 +88,28 @@ TEST(DistanceRate, MatchesFiniteDifferencesOnDefaultRobot) {
       const double fd = (dp - dm) / (2 * h);
       const double fwd = (dp - d0) / h, bwd = (d0 - dm) / h;
       const double scale = std::max(0.1, std::abs(fd));  // relative, floor 0.1 m/s
+      // The planner's row, as CollisionLimit emits it for this pair alone, at q.
+      forwardKinematics(model, data, q);
+      std::vector<char> skip(pairs.size(), 1);
+      skip[static_cast<std::size_t>(&p - pairs.data())] = 0;
+      QpBuilder builder;
+      builder.reset(model.dof(), 1);
+      const StepContext ctx{model, data, dt};
+      const int added = limit.addRows(ctx, pairs, skip, locked, builder);
+      if (added == 0) {  // no free dof moves the pair (the base against the floor): no rate
+        EXPECT_NEAR(fd, 0.0, 1e-6) << world.geometryName(p.a) << " vs " << world.geometryName(p.b);
+        ++no_row;
+        continue;
+      }
+      ASSERT_EQ(added, 1);
+      const QpProblem& qp = builder.finish();
+      const double rate = qp.A.row(0).dot(qd);
+      if (lock_base) EXPECT_EQ(qp.A.row(0).head(3).norm(), 0.0);
+      // The damper bound with the nominal margin of the pair's kind (no motion began inside).
+      const bool object_env = p.body_b < 0 && p.body_a == model.objectBody();
+      const double margin = object_env ? options.object_margin : options.security_margin;
+      EXPECT_NEAR(qp.lbA[0], -options.damper_gain / dt * (p.distance - margin), 1e-12);
+      EXPECT_EQ(qp.ubA[0], std::numeric_limits<double>::infinity());
       // A kink within +-h (the closest features switch): one-sided slopes differ by more
       // than the curvature allows; no single row is exact there. Counted, not compared.
       if (std::abs(fwd - bwd) > 2e-3 * scale) {
@@ -92,12 +121,17 @@ TEST(DistanceRate, MatchesFiniteDifferencesOnDefaultRobot) {
           << " fwd " << fwd << " bwd " << bwd;
       ++checked;
       (p.body_b < 0 ? env_pairs : self_pairs)++;
+      if (lock_base) ++locked_checked;
+      if (object_env) ++object_env_pairs;
     }
   }
   EXPECT_LT(kinks, checked / 10);  // ~5 % here: face-parallel boxes, GJK noise ~1e-7 m
   EXPECT_GT(env_pairs, 10);
   EXPECT_GT(self_pairs, 10);
+  EXPECT_GT(locked_checked, 5);
+  EXPECT_GT(object_env_pairs, 0);
   std::cout << "checked " << checked << " pairs (" << env_pairs << " env, " << self_pairs
-            << " self), skipped " << penetrating << " touching or penetrating, " << kinks
-            << " at kinks\n";
+            << " self, " << locked_checked << " with the base locked, " << object_env_pairs
+            << " object-environment), skipped " << penetrating << " touching or penetrating, "
+            << kinks << " at kinks, " << no_row << " with no free dof\n";
 }

@@ -105,8 +105,10 @@ TEST(MotionPlanner, CollisionConstraintKeepsTheGripperOutOfABox) {
   EXPECT_GT(closest, 0.0);
   EXPECT_GT(closest, planner.options().security_margin - 3e-3);
   KinematicsData d(m);
+  forwardKinematics(m, d, test::startQ(m));
+  const double z_start = d.X_WB[m.tipBody()].translation().z();
   forwardKinematics(m, d, tr.q.back());
-  EXPECT_LT(d.X_WB[m.tipBody()].translation().z(), 0.857 - 0.05);  // it did move down
+  EXPECT_LT(d.X_WB[m.tipBody()].translation().z(), z_start - 0.05);  // it did move down
   // Without collision avoidance the same motion goes through the box.
   opt.collisions = false;
   MotionPlanner blind(test::robot(), opt);
