@@ -355,6 +355,8 @@ void bindGripperClientTypes(py::module_& m) {
       .def_readonly("id_mismatches", &GripperClientStats::id_mismatches,
                     "replies to another command")
       .def_readonly("stale_replies", &GripperClientStats::stale_replies, "late streaming replies")
+      .def_readonly("late_replies", &GripperClientStats::late_replies,
+                    "late streaming replies that show a live gripper (newer than the last one)")
       .def_readonly("device_errors", &GripperClientStats::device_errors, "non-zero final status")
       .def_readonly("link_losses", &GripperClientStats::link_losses, "links found closed")
       .def_readonly("reconnects", &GripperClientStats::reconnects, "successful reconnections")
@@ -520,7 +522,9 @@ void bindGripperEmulatorTypes(py::module_& m) {
       .def_readwrite("close_line", &GripperFaults::close_line, "close the connection")
       .def_readwrite("error_status", &GripperFaults::error_status,
                      "answer with this status (0: none)")
-      .def_readwrite("part_lost", &GripperFaults::part_lost, "drop the held object");
+      .def_readwrite("part_lost", &GripperFaults::part_lost, "drop the held object")
+      .def_readwrite("replay", &GripperFaults::replay,
+                     "send the last streaming reply again instead of answering");
   py::class_<GripperEmulatorOptions>(m, "GripperEmulatorOptions", "Gripper emulator options.")
       .def(py::init<>())
       .def_readwrite("lockstep", &GripperEmulatorOptions::lockstep,

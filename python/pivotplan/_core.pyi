@@ -4248,6 +4248,11 @@ class GripperClientStats:
         replies to another command
         """
     @property
+    def late_replies(self) -> int:
+        """
+        late streaming replies that show a live gripper (newer than the last one)
+        """
+    @property
     def link_losses(self) -> int:
         """
         links found closed
@@ -4410,6 +4415,14 @@ class GripperFaults:
         """
     @part_lost.setter
     def part_lost(self, arg0: bool) -> None:
+        ...
+    @property
+    def replay(self) -> bool:
+        """
+        send the last streaming reply again instead of answering
+        """
+    @replay.setter
+    def replay(self, arg0: bool) -> None:
         ...
     @property
     def silent(self) -> bool:

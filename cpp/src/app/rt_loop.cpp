@@ -343,8 +343,10 @@ void RtLoop::streamFailed(IoStatus st) noexcept {
     case IoStatus::TooLong:
     case IoStatus::Dropped: {
       // A reply to an earlier period that came late (skipped by the client) is an answer:
-      // a gripper slower than the per-period wait but within the deadline is alive.
-      const std::uint64_t late = gripper_.stats().stale_replies;
+      // a gripper slower than the per-period wait but within the deadline is alive. Only
+      // replies newer than the last such one count (late_replies): one old reply replayed
+      // over and over is not an answer.
+      const std::uint64_t late = gripper_.stats().late_replies;
       if (late != stale_seen_) {
         stale_seen_ = late;
         last_reply_t_ = t_;

@@ -173,7 +173,12 @@ IoStatus GripperClient::awaitReply(std::uint8_t id, int timeout_us, const std::u
     if (reply->status == WsgStatus::CmdPending) continue;
     if (seq && reply->size >= 2 && wsgGetU16(reply->data) != *seq) {
       ++stats_.stale_replies;
+      noteLateReply(*seq, wsgGetU16(reply->data));
       continue;
+    }
+    if (seq && *seq == seq_) {  // the answer to this client's own streaming request
+      newest_seq_ = *seq;
+      have_newest_ = true;
     }
     noteReply(*reply);
     if (reply->status != WsgStatus::Success) {
@@ -182,6 +187,20 @@ IoStatus GripperClient::awaitReply(std::uint8_t id, int timeout_us, const std::u
     }
     return IoStatus::Ok;
   }
+}
+
+// Sequence numbers wrap at 2^16: a - b as a signed distance.
+static int seqAhead(std::uint16_t a, std::uint16_t b) noexcept {
+  return static_cast<std::int16_t>(static_cast<std::uint16_t>(a - b));
+}
+
+void GripperClient::noteLateReply(std::uint16_t expected, std::uint16_t got) noexcept {
+  const int age = seqAhead(expected, got);  // requests since the one it answers
+  if (age <= 0 || age > kLateReplyWindow) return;
+  if (have_newest_ && seqAhead(got, newest_seq_) <= 0) return;  // a replay, not an answer
+  newest_seq_ = got;
+  have_newest_ = true;
+  ++stats_.late_replies;
 }
 
 IoStatus GripperClient::command(const WsgRequest& request, WsgReply* reply,

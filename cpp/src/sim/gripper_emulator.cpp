@@ -102,6 +102,11 @@ void GripperEmulator::handleFrame(const WsgFrame& frame, ByteStream& out) noexce
     return;  // the serving loop sees the closed stream and reports the lost link
   }
   if (faults.silent) return;
+  if (faults.replay) {
+    std::size_t written = 0;
+    if (last_stream_size_ > 0) out.write(last_stream_frame_, last_stream_size_, &written, 100000);
+    return;
+  }
   Reply reply;
   reply.id = frame.id;
   bool pending = false;
@@ -255,6 +260,12 @@ void GripperEmulator::sendReply(const Reply& reply, ByteStream& out,
     }
     out.write(garbage, static_cast<std::size_t>(k), &written, 100000);
     left -= k;
+  }
+  const auto id = static_cast<WsgCommand>(reply.id);
+  if (id == WsgCommand::StreamForce || id == WsgCommand::StreamSpeed) {
+    static_assert(sizeof frame <= sizeof last_stream_frame_, "room for a streaming reply");
+    std::memcpy(last_stream_frame_, frame, n);
+    last_stream_size_ = n;
   }
   if (faults.corrupt) frame[kWsgHeaderSize] ^= 0x01;  // a status bit
   if (faults.bad_crc) frame[n - 1] ^= 0x5A;

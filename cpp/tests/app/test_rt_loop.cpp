@@ -267,6 +267,36 @@ TEST(RtLoop, GripperSilenceFaultsAfterTheDeadline) {
   expectNoCommandsUntilAck(rig);
 }
 
+TEST(RtLoop, AGripperReplayingOneOldReplyIsSilent) {
+  // Each streaming request is answered with the last streaming reply again (an old sequence
+  // number): the client skips them as stale, and since none is newer than the last, none is an
+  // answer. The deadline runs out as if the gripper were silent.
+  RigOptions o;
+  o.gripper_reply_timeout_us = 50000;
+  o.gripper_deadline_ms = 120.0;
+  Rig rig(o);
+  rig.start();
+  graspAndAvoidSlip(rig);
+  const std::uint64_t stale0 = rig.gripper->stats().stale_replies;
+  const std::uint64_t late0 = rig.gripper->stats().late_replies;
+  int k = 0;
+  for (; k < 500 && rig.loop->state() != RtState::Fault; ++k) {
+    GripperFaults f;
+    f.replay = true;
+    rig.emulator->inject(f);
+    rig.periods(1);
+  }
+  ASSERT_EQ(rig.loop->state(), RtState::Fault);
+  EXPECT_GE(k, 2) << "one unanswered period is not a fault";
+  const RtStatus s = rig.loop->status();
+  ASSERT_TRUE(s.has_fault);
+  EXPECT_EQ(s.last_fault.code, RtEventCode::GripperSilent) << describeEvent(s.last_fault);
+  EXPECT_GT(s.last_fault.value, 120.0);
+  EXPECT_GE(rig.gripper->stats().stale_replies - stale0, static_cast<std::uint64_t>(k));
+  EXPECT_EQ(rig.gripper->stats().late_replies, late0);  // the replayed reply is the last one
+  expectNoCommandsUntilAck(rig);
+}
+
 TEST(RtLoop, AGripperSlowerThanThePeriodsWaitIsNotSilent) {
   // The loop paced at 200 Hz waits 1 ms per period for the gripper; every reply comes 2 ms
   // after its request: each exchange times out and its reply arrives before the next one

@@ -102,6 +102,54 @@ TEST(GripperClientLogic, StaleStreamingRepliesAreSkipped) {
   EXPECT_EQ(s.written[1][6], 2);
 }
 
+TEST(GripperClientLogic, OnlyNewerLateRepliesShowALiveGripper) {
+  ScriptedStream s;
+  // Request 1 gets no answer in time; request 2 finds 1's reply (late: alive) and again 1's
+  // reply (a replay) before its own; requests 3 and 4 find only 1's reply replayed.
+  s.replies = {
+      {},
+      cat({streamReply(1, 50.0f, 1.0f), streamReply(1, 50.0f, 1.0f), streamReply(2, 49.0f, 2.0f)}),
+      streamReply(1, 50.0f, 1.0f),
+      streamReply(1, 50.0f, 1.0f)};
+  GripperClient c(fast());
+  c.attach(s);
+  WsgStreamState st;
+  EXPECT_EQ(c.streamForce(1.0f, &st), IoStatus::Timeout);
+  ASSERT_EQ(c.streamForce(2.0f, &st), IoStatus::Ok);
+  EXPECT_EQ(c.stats().stale_replies, 2u);
+  EXPECT_EQ(c.stats().late_replies, 1u);
+  EXPECT_EQ(c.streamForce(3.0f, &st), IoStatus::Timeout);
+  EXPECT_EQ(c.streamForce(4.0f, &st), IoStatus::Timeout);
+  EXPECT_EQ(c.stats().stale_replies, 4u);
+  EXPECT_EQ(c.stats().late_replies, 1u);  // replays of reply 1 are not answers
+}
+
+TEST(GripperClientLogic, LateRepliesCountAcrossTheSequenceWrap) {
+  ScriptedStream s;
+  GripperClient c(fast());
+  c.attach(s);
+  WsgStreamState st;
+  // Run the sequence number up to 65534 with answered requests.
+  for (int k = 1; k <= 65534; ++k) {
+    s.replies.push_back(streamReply(static_cast<std::uint16_t>(k), 50.0f, 1.0f));
+  }
+  for (int k = 1; k <= 65534; ++k) ASSERT_EQ(c.streamForce(1.0f, &st), IoStatus::Ok);
+  // 65535 is answered late (during request 0, after the wrap), and 0 during request 1.
+  s.replies.push_back({});
+  s.replies.push_back(streamReply(65535, 50.0f, 1.0f));
+  s.replies.push_back(streamReply(0, 50.0f, 1.0f));
+  EXPECT_EQ(c.streamForce(1.0f, &st), IoStatus::Timeout);  // 65535
+  EXPECT_EQ(c.streamForce(1.0f, &st), IoStatus::Timeout);  // 0: finds 65535's reply
+  EXPECT_EQ(c.streamForce(1.0f, &st), IoStatus::Timeout);  // 1: finds 0's reply
+  EXPECT_EQ(c.stats().late_replies, 2u);
+  // A reply from further back than the window is not taken as an answer.
+  s.replies.push_back(
+      streamReply(static_cast<std::uint16_t>(2 - kLateReplyWindow - 1), 5.0f, 1.0f));
+  EXPECT_EQ(c.streamForce(1.0f, &st), IoStatus::Timeout);  // 2
+  EXPECT_EQ(c.stats().stale_replies, 3u);
+  EXPECT_EQ(c.stats().late_replies, 2u);
+}
+
 TEST(GripperClientLogic, ReplyToAnotherCommandIsAnError) {
   ScriptedStream s;
   s.replies = {frame(0x22, {0, 0})};

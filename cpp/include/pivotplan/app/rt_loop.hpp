@@ -155,7 +155,7 @@ class RtLoop {
   bool fault_ = false, has_fault_ = false;
   RtEvent last_fault_;
   double last_sent_ = 0.0, last_reply_t_ = 0.0;
-  std::uint64_t stale_seen_ = 0;  // the client's count of late streaming replies
+  std::uint64_t stale_seen_ = 0;  // the client's count of late (live) streaming replies
   IoStatus gripper_status_ = IoStatus::Ok;
   WsgStreamState gripper_state_;
   bool resync_ = false;

@@ -41,12 +41,19 @@ struct GripperClientOptions {
   std::size_t max_payload = 64;      ///< largest reply payload accepted [bytes]
 };
 
-/// Counters since construction.
+/// How many streaming requests back a late reply may answer and still count as alive.
+constexpr int kLateReplyWindow = 1000;
+
+/// Counters since construction. late_replies: of the stale replies, those that show a live
+/// gripper: each answers a request sent at most kLateReplyWindow requests ago that is newer
+/// than every request answered before (on time or late); a gripper replaying an old reply
+/// adds none, however often it replays it.
 struct GripperClientStats {
   std::uint64_t commands = 0;          ///< requests sent
   std::uint64_t timeouts = 0;          ///< commands without a final reply in time
   std::uint64_t id_mismatches = 0;     ///< replies to another command
   std::uint64_t stale_replies = 0;     ///< streaming replies of an earlier period (skipped)
+  std::uint64_t late_replies = 0;      ///< of those, answers from a live gripper (see above)
   std::uint64_t device_errors = 0;     ///< final replies with a non-zero status
   std::uint64_t link_losses = 0;       ///< reads / writes that found the link closed
   std::uint64_t reconnects = 0;        ///< successful reconnections
@@ -116,6 +123,7 @@ class GripperClient {
   IoStatus stream(const WsgRequest& request, WsgStreamState* state) noexcept;
   void linkLost() noexcept;
   void noteReply(const WsgReply& reply) noexcept;
+  void noteLateReply(std::uint16_t expected, std::uint16_t got) noexcept;
 
   GripperClientOptions opt_;
   WsgDecoder dec_;
@@ -132,6 +140,8 @@ class GripperClient {
   std::size_t rx_pos_ = 0, rx_len_ = 0;
   std::uint8_t tx_[WsgRequest::kCapacity + kWsgOverhead] = {};
   std::uint16_t seq_ = 0;
+  std::uint16_t newest_seq_ = 0;  // newest streaming request of seq_'s answered (on time or late)
+  bool have_newest_ = false;
   long long next_attempt_us_ = 0;
   int backoff_us_ = 0;
   bool faulted_ = false;

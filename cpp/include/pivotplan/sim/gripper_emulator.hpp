@@ -38,6 +38,7 @@ struct GripperFaults {
   bool close_line = false;         ///< close the connection instead of answering
   std::uint16_t error_status = 0;  ///< answer with this status instead (0: none)
   bool part_lost = false;          ///< drop the held object now (grasp state PartLost)
+  bool replay = false;  ///< send the last streaming reply again instead (a gripper stuck on it)
 };
 
 struct GripperEmulatorOptions {
@@ -109,6 +110,8 @@ class GripperEmulator {
   double reference_ = 0.0;  // force [N] or speed [m/s]
   bool speed_control_ = false;
   std::uint32_t rng_ = 0x12345678u;
+  std::uint8_t last_stream_frame_[96] = {};  // the last streaming reply sent, encoded
+  std::size_t last_stream_size_ = 0;
   std::atomic<std::uint64_t> served_{0};
   long long t0_us_ = 0, steps_ = 0;
   std::thread thread_;
