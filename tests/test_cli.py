@@ -117,3 +117,44 @@ def test_emulate_prints_the_device_specs_it_serves():
     assert specs["gripper"].startswith("tcp://127.0.0.1:")
     for i in (0, 1):
         assert specs[f"sensor{i}"].startswith("serial:///dev/pts/")
+
+
+def test_emulate_serves_a_gripper_at_the_printed_spec():
+    """The printed gripper spec is live: the project's client opens it, homes the fingers
+    and reads the width back; Ctrl-C then ends the emulation cleanly."""
+    import signal
+    import threading
+
+    from pivotplan import _core
+    from pivotplan.io import open_gripper
+
+    env = dict(os.environ)
+    env["PYTHONPATH"] = PYTHON_DIR + os.pathsep + env.get("PYTHONPATH", "")
+    code = "import sys; from pivotplan.cli import main; sys.argv[0] = 'pivotplan'; sys.exit(main())"
+    with subprocess.Popen([sys.executable, "-c", code, "emulate", "--duration", "120"],
+                          stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                          env=env) as proc:
+        watchdog = threading.Timer(120.0, proc.kill)  # never left running if the test hangs
+        watchdog.start()
+        try:
+            specs = {}
+            while len(specs) < 3:
+                line = proc.stdout.readline()
+                assert line, proc.stderr.read()
+                name, spec = line.strip().split(": ", 1)
+                specs[name] = spec
+            # emulate builds its plant from the defaults: the gripper's stroke is
+            # GripperModelParams().max_opening, where homing (direction 0: opening) ends.
+            stroke_mm = 1e3 * _core.GripperModelParams().max_opening
+            with open_gripper(specs["gripper"]) as g:
+                assert g.home() == _core.IoStatus.Ok, g.last_status
+                assert g.width() == pytest.approx(stroke_mm, rel=1e-6)  # a float32 on the wire
+                assert g.grasp_state() == _core.WsgGraspState.Idle
+                status, echo = g.command(_core.WsgCommand.Loop, b"pivotplan")
+                assert status == _core.IoStatus.Ok and bytes(echo) == b"pivotplan"
+            proc.send_signal(signal.SIGINT)
+            assert proc.wait(timeout=30) == 0, proc.stderr.read()
+        finally:
+            watchdog.cancel()
+            if proc.poll() is None:
+                proc.kill()

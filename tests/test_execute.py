@@ -18,13 +18,19 @@ def desk_plan():
     return plan
 
 
-def test_hermite_interpolates_the_samples_and_a_cubic_exactly():
-    t = np.array([0.0, 0.5, 1.0, 1.5, 2.5])
+def test_hermite_interpolates_the_samples_a_line_and_a_quadratic_between_interior_nodes():
+    # _hermite takes the tangents from np.gradient: second-order central differences, exact
+    # for a quadratic at the interior nodes even on an uneven grid, first-order one-sided at
+    # the two end nodes. A cubic Hermite segment with exact end values and tangents reproduces
+    # any cubic, so between interior nodes the interpolant of t^2 is t^2 itself.
+    t = np.array([0.0, 0.4, 1.0, 1.5, 2.5, 2.8])
     q = np.stack([t**2, 3 * t - 1], axis=1)
-    np.testing.assert_allclose(_hermite(t, q, t[:-1]), q[:-1], atol=1e-12)
-    ts = np.linspace(0.0, 2.4, 37)
+    np.testing.assert_allclose(_hermite(t, q, t), q, atol=1e-12)
+    ts = np.linspace(0.0, 2.8, 57)
     # the linear column is reproduced exactly everywhere (its tangents are exact)
     np.testing.assert_allclose(_hermite(t, q, ts)[:, 1], 3 * ts - 1, atol=1e-12)
+    inner = np.linspace(t[1], t[-2], 53)  # [0.4, 2.5]: three uneven intervals
+    np.testing.assert_allclose(_hermite(t, q, inner)[:, 0], inner**2, atol=1e-12)
 
 
 def test_the_desk_plan_holds_the_object_in_simulation(desk_plan):

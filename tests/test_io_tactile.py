@@ -95,7 +95,7 @@ def _read_valid(sensor, tries=20):
 
 
 @pytest.mark.parametrize("mode", ["raw", "framed"])
-def test_driver_reads_the_emulated_second_finger_by_spec(tmp_path, fitted, mode):
+def test_driver_reads_the_emulated_second_finger_by_spec(tmp_path, recording, fitted, mode):
     cal_path = tmp_path / "quad.txt"
     calibrate.write_calibration(cal_path, fitted["quadratic"])
     emu = _core.EmulatedTactileSensor(1, _core.TactilePadParams(),
@@ -104,13 +104,20 @@ def test_driver_reads_the_emulated_second_finger_by_spec(tmp_path, fitted, mode)
         with open_sensor(f"serial://{emu.path}?baud=1000000", cal_path, mode=mode, finger=1,
                          reply_timeout_ms=300.0) as sensor:
             assert sensor.take_bias() == 110
-            # The second finger in T: pushed along +x_T, friction and torsion as GraspSim gives.
-            w_T = np.array([6.0, 1.2, -0.8, 0.012, 0.0, 0.0])
+            # The second finger in T: pushed along +x_T, friction and torsion as GraspSim gives,
+            # inside the recording's limit surface (|ft| / (mu fn) + |tau| / tau_max = 0.68 of
+            # the 0.9 sample_wrenches draws from); fy, fz and mx far enough from each other and
+            # from zero that a swapped axis or a flipped sign exceeds the bounds below.
+            w_T = np.array([8.0, 2.0, -0.7, 0.012, 0.0, 0.0])
             emu.set_wrench(w_T)
             s = _read_valid(sensor)
-            ranges = np.array([14.5, 8.6, 8.6, 0.06])  # the recording's ranges (fx..mx)
+            # Within the bounds test_fit_recovers_held_out_wrenches holds the fit to: 5 % of the
+            # range on the forces, 10 % on the torsional moment, the ranges (fx..mx) those of
+            # the held-out wrenches as calibrate.errors takes them (frame T flips signs only).
+            _, W, _, te = recording
+            ranges = np.ptp(W[te, :4], axis=0)
             err = np.abs(s.wrench_T[:4] - w_T[:4]) / ranges
-            assert np.all(err[:3] < 0.05) and err[3] < 0.10, (s.wrench_T, w_T)
+            assert np.all(err[:3] < 0.05) and err[3] < 0.10, (s.wrench_T, w_T, err)
             # In its own frame the same wrench is compression with z and the torsion flipped.
             assert s.wrench_S[0] == pytest.approx(-s.wrench_T[0])
             assert s.wrench_S[2] == pytest.approx(-s.wrench_T[2])

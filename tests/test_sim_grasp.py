@@ -41,14 +41,27 @@ def test_pivoting_through_finite_difference_motion_keeps_object_hanging():
     m = scripted_motion([1, 0, 0], math.pi / 2, 0.0, 3.0, 1.0, 1.0)
     ts = np.linspace(0, 5.0, 1001)
     motion = pp.ToolMotion(list(ts), [m.sample(t)["X_WT"] for t in ts])  # like a planned path
-    ctrl = cfg.make_controller(obj)
     f0 = cfg.controller["grasp_force"]
-    log = cfg.make_sim(obj).run(ctrl, motion, [(0.0, "grasp", f0), (0.5, "slip_avoidance", 0),
-                                               (0.9, "pivot", 0), (4.2, "slip_avoidance", 0)],
-                                5.0, 0.0, f0)
-    assert not log["dropped"]
-    # the fingers turned by 90 degrees, the object stayed near the vertical: its deviation is
-    # bounded by the friction-limited equilibrium (with the dynamic lag)
+    events = [(0.0, "grasp", f0), (0.5, "slip_avoidance", 0), (0.9, "pivot", 0),
+              (4.2, "slip_avoidance", 0)]
+    log, ref = (cfg.make_sim(obj).run(cfg.make_controller(obj), mo, events, 5.0, 0.0, f0)
+                for mo in (motion, m))
+    assert not log["dropped"] and not ref["dropped"]
+    # The same run driven by the analytic motion. The pose-only motion differs from it only by
+    # its finite-difference error: the same poses at the samples, the angular velocity off by
+    # at most w_err (about 2e-5 rad/s with 5 ms samples), which over the 3 s turn moves the
+    # fingers, and so the object that follows them, by at most 3 s * w_err < 1e-4 rad (the
+    # acceleration error, up to 4e-3 rad/s^2, lasts only the few ms where the minimum-jerk
+    # profile starts and stops).
+    fine = np.linspace(0.0, 5.0, 2001)
+    w_err = max(np.abs(m.sample(t)["w_WT"] - motion.sample(t)["w_WT"]).max() for t in fine)
+    assert 3.0 * w_err < 1e-4, w_err
+    np.testing.assert_array_equal(log["mode"], ref["mode"])
+    for k in ("theta", "theta_vertical", "tool_angle"):
+        np.testing.assert_allclose(log[k], ref[k], rtol=0, atol=1e-4, err_msg=k)
+    # Physically: the fingers turned by 90 degrees, the object stayed near the vertical: its
+    # deviation is bounded by the friction-limited equilibrium (with the dynamic lag)
+    assert log["tool_angle"][-1] == pytest.approx(math.pi / 2, abs=1e-3)
     assert abs(log["theta_vertical"][-1]) < 0.3
     assert log["theta"][-1] == pytest.approx(-math.pi / 2, abs=0.3)
     piv = log["mode"] == int(pp._core.GraspMode.Pivoting)

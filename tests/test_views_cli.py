@@ -48,9 +48,21 @@ def test_view_writes_one_page_with_both_plans_in_sequence(traj_file, capsys):
 
 
 def test_view_each_writes_a_page_per_plan(traj_file, tmp_path):
-    path, _ = traj_file
+    path, plans = traj_file
     assert main(["view", str(path), "--each", "--out", str(tmp_path)]) == 0
     assert sorted(p.name for p in tmp_path.glob("*.html")) == ["replay_0_A.html", "replay_1_B.html"]
+    # Each page carries its own plan, alone: the one segment, its timeline from 0 and its
+    # planned pivot angle while held (against the plan itself, not the JSON file).
+    for i, plan in enumerate(plans):
+        data = _page_data((tmp_path / f"replay_{i}_{plan.object}.html").read_text())
+        tr = plan.trajectory
+        assert [(s["object"], s["pick"], s["place"]) for s in data["segments"]] == [
+            (plan.object, plan.pick, plan.place)]
+        np.testing.assert_allclose(data["t"], tr.t, rtol=0, atol=1e-12)
+        held = tr.holding()
+        piv = np.array([np.nan if v is None else v for v in data["pivot_angle"]])
+        assert np.allclose(piv[held], tr.q[held, tr.column("pivot_joint")])
+        assert {name for name in data["bodies"] if name.startswith("objects/")} == {f"objects/{plan.object}"}
 
 
 def test_view_bad_input_names_the_problem(tmp_path, capsys):

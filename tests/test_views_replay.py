@@ -144,8 +144,19 @@ def test_object_stands_still_before_the_grasp_and_after_the_release(page, shelf)
     assert np.abs(np.array(page.js("window.pivotplan.worldPosition('objects/C')")) - first).max() < 1e-6
     page.js(f"window.pivotplan.setTime({float(tr.t[-1])})")
     assert np.abs(np.array(page.js("window.pivotplan.worldPosition('objects/C')")) - last).max() < 1e-6
-    # It ends on the shelf layer of its place spot.
-    assert abs(last[2] - (scene.obstacle(plan.place).top_z())) < 0.5
+    # It ends at its place spot: the planner's target there is the spot's grasp point 3 mm
+    # above the layer (the place clearance, Planner._resolve). The lower phase ends when the
+    # object is within position_tolerance of it; the last held sample is one step dt before,
+    # when the proportional goal (velocity gain * error) still had at most 1 / (1 - gain dt)
+    # times that error to cover. With gain dt < 1 the descent never overshoots: the object is
+    # still above the target (layers are 0.33-0.38 m apart; the clearance is 3 mm).
+    gains, dt = pp.PlannerOptions().gains, pp.PlannerOptions().dt
+    assert gains.gain * dt < 1.0
+    bound = gains.position_tolerance / (1.0 - gains.gain * dt)
+    assert plan.place == scene.assignments["C"][1]
+    target = scene.grasp_point(scene.spot(plan.place, "place"), pp.KnowledgeBase.default()["C"], 0.003)
+    assert np.linalg.norm(last - target) < bound, (last, target, bound)
+    assert last[2] - target[2] >= 0.0, (last, target)
 
 
 def test_timeline_shows_phases_and_pivoting(page, shelf):
