@@ -24,6 +24,9 @@ def test_specs_parse_to_their_parts():
     ("tcp://host:99999", "port"),
     ("can://can0", "missing id"),
     ("can://can0?id=0x40000000", "outside"),
+    # no timeout option (the deadlines are reply_timeout_ms / command_timeout_ms)
+    ("tcp://host:1000?timeout_ms=5", "unknown option 'timeout_ms'"),
+    ("can://can0?id=1&timeout_ms=5", "unknown option 'timeout_ms'"),
 ])
 def test_bad_specs_name_the_problem(spec, needle):
     with pytest.raises(ValueError, match=needle):

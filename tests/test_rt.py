@@ -229,6 +229,27 @@ def test_grasp_sequence_and_the_log_agrees_with_the_statuses(running):
     assert np.all(sa["force_cmd"] == sa["fn_sa"])  # slipping avoidance sends fn_SA itself
 
 
+def test_rebias_waits_for_the_bias_and_a_grasp_before_it_is_refused(running):
+    c = running.client
+    c.rebias(wait=None)
+    s = c.status()
+    assert [x["biased"] for x in s["sensors"]] == [False, False]
+    # A grasp now would close on the pads while the bias is averaged: refused, nothing moves.
+    with pytest.raises(rt.RtError, match="still taking their bias"):
+        c.grasp()
+    assert c.status()["mode"] == "open"
+    # rebias(wait) returns once both are biased; then the grasp goes through and the sensors
+    # see it: the measured grasp force is the commanded one within the calibration's error (a
+    # bias taken under load would read about zero instead).
+    s = c.rebias(wait=DEADLINE)
+    assert [x["biased"] for x in s["sensors"]] == [True, True]
+    assert abs(s["fn_measured"]) < 0.5
+    _hold_then_avoid_slip(running)
+    s = c.status()
+    assert s["force"] > 0.51 * 9.81 / 0.5  # E hangs: at least m g / mu
+    assert s["fn_measured"] == pytest.approx(s["force"], rel=0.2)
+
+
 def test_gripper_error_faults_until_ack(running, emulation):
     _hold_then_avoid_slip(running)
     f = _core.GripperFaults()

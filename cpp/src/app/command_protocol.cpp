@@ -228,6 +228,10 @@ std::string errorText(const RtReply& r, const ReplyContext& ctx) {
       return c + ": acknowledge failed: " + toString(static_cast<IoStatus>(r.detail));
     case RtError::ForceOutOfRange:
       return c + ": force outside [" + num(s.min_force) + ", " + num(s.max_force) + "] N";
+    case RtError::Biasing:
+      return c +
+             ": the sensors are still taking their bias (rebias): wait until status shows "
+             "every sensor biased";
   }
   return c + ": failed";
 }
@@ -247,7 +251,8 @@ std::string statusMembers(const RtStatus& s, const ReplyContext& ctx) {
       << "{\"status\": " << jsonString(toString(static_cast<IoStatus>(s.sensors[i].status)))
       << ", \"ok\": " << (s.sensors[i].ok ? "true" : "false")
       << ", \"silent_periods\": " << s.sensors[i].silent_periods
-      << ", \"valid\": " << s.sensors[i].valid << "}";
+      << ", \"valid\": " << s.sensors[i].valid
+      << ", \"biased\": " << (s.sensors[i].biased ? "true" : "false") << "}";
   o << "], \"gripper\": {\"status\": "
     << jsonString(toString(static_cast<IoStatus>(s.gripper_status)))
     << ", \"faulted\": " << (s.gripper_faulted ? "true" : "false")

@@ -26,8 +26,8 @@ long long toInt(const std::string& spec, const std::string& name, const std::str
 // The query "a=1&b=2" into spec fields; names allowed per scheme as in spec.py.
 void parseQuery(const std::string& query, DeviceSpec* out) {
   const std::string allowed = out->scheme == DeviceScheme::Serial ? "baud"
-                              : out->scheme == DeviceScheme::Tcp  ? "timeout_ms"
-                                                                  : "id, timeout_ms";
+                              : out->scheme == DeviceScheme::Tcp  ? "none"
+                                                                  : "id";
   std::set<std::string> seen;
   std::size_t pos = 0;
   while (pos <= query.size() && !query.empty()) {
@@ -39,8 +39,9 @@ void parseQuery(const std::string& query, DeviceSpec* out) {
     const std::size_t eq = item.find('=');
     const std::string key = item.substr(0, eq);
     const std::string value = eq == std::string::npos ? "" : item.substr(eq + 1);
+    // (No timeout option: the per-period and command deadlines are the config's
+    // reply_timeout_ms and command_timeout_ms.)
     const bool ok = (key == "baud" && out->scheme == DeviceScheme::Serial) ||
-                    (key == "timeout_ms" && out->scheme != DeviceScheme::Serial) ||
                     (key == "id" && out->scheme == DeviceScheme::Can);
     if (!ok) fail(out->text, "unknown option '" + key + "' (allowed: " + allowed + ")");
     if (!seen.insert(key).second) fail(out->text, "option '" + key + "' given twice");
@@ -49,9 +50,6 @@ void parseQuery(const std::string& query, DeviceSpec* out) {
       if (x <= 0 || x > 100000000) fail(out->text, "baud must be > 0");
       out->baud = static_cast<int>(x);
       out->baud_given = true;
-    } else if (key == "timeout_ms") {
-      if (x <= 0 || x > 600000) fail(out->text, "timeout_ms must be in 1..600000");
-      out->timeout_ms = static_cast<int>(x);
     } else {
       if (x < 0 || x > 0x1FFFFFFF) fail(out->text, "id is outside 0-0x1FFFFFFF");
       out->can_id = static_cast<std::uint32_t>(x);

@@ -8,6 +8,8 @@
 
 #include "config_nodes.hpp"
 #include "pivotplan/common/error.hpp"
+#include "pivotplan/io/can_bus.hpp"
+#include "pivotplan/io/serial_port.hpp"
 
 #ifndef PIVOTPLAN_SOURCE_DATA_DIR
 #define PIVOTPLAN_SOURCE_DATA_DIR ""
@@ -57,11 +59,28 @@ double positiveNumber(detail::YamlFields& f, const char* key, double def, double
 }
 
 DeviceSpec deviceField(detail::YamlFields& f, const char* key) {
+  DeviceSpec d;
   try {
-    return parseDeviceSpec(f.string(key));
+    d = parseDeviceSpec(f.string(key));
   } catch (const InputError& e) {
     f.fail(key, e.what());
   }
+  // What the drivers would refuse only when opening, refused here (with --check too).
+  if (d.scheme == DeviceScheme::Serial && !serialBaudSupported(d.baud))
+    f.fail(key, "baud " + std::to_string(d.baud) +
+                    " is not a rate the serial driver sets (standard rates 9600 .. 4000000)");
+  if (d.scheme == DeviceScheme::Can && d.can_id >= kCanMaxExtendedId)
+    f.fail(key, "CAN id must be below 0x1FFFFFFF: the replies come on id + 1");
+  return d;
+}
+
+// A per-period wait [ms]: 0 (not given: the default) or in [0.001, 1000] (the drivers count
+// whole microseconds; a smaller value would wait 0 us and read every period as a timeout).
+double replyTimeout(detail::YamlFields& f) {
+  const double v = f.number("reply_timeout_ms", 0.0);
+  if (f.has("reply_timeout_ms") && !(v >= 0.001 && v <= 1000))
+    f.fail("reply_timeout_ms", "must be in [0.001, 1000] (1 us .. 1 s), got " + std::to_string(v));
+  return v;
 }
 
 void parseSensor(detail::YamlFields& f, const Ctx& ctx, RtSensorConfig* s,
@@ -78,9 +97,7 @@ void parseSensor(detail::YamlFields& f, const Ctx& ctx, RtSensorConfig* s,
   CalibrationError err;
   if (cal->load(s->calibration, &err) != IoStatus::Ok)
     f.fail("calibration", given + ":" + std::to_string(err.line) + ": " + err.message);
-  s->reply_timeout_ms = f.number("reply_timeout_ms", 0.0);
-  if (f.has("reply_timeout_ms") && !(s->reply_timeout_ms > 0 && s->reply_timeout_ms <= 1000))
-    f.fail("reply_timeout_ms", "must be in (0, 1000], got " + std::to_string(s->reply_timeout_ms));
+  s->reply_timeout_ms = replyTimeout(f);
   s->frozen_limit = f.integer("frozen_limit", 0, 0, 100000);
   f.checkUnknown();
 }
@@ -95,6 +112,9 @@ void parseSensors(detail::YamlFields& top, const Ctx& ctx, RtConfig* c) {
   for (int i = 0; i < 2; ++i) {
     detail::YamlFields f(n[i], ctx.label, "sensors[" + std::to_string(i) + "]");
     parseSensor(f, ctx, &c->sensors[i], &c->calibrations[i]);
+    if (i == 1 && c->sensors[1].device.target == c->sensors[0].device.target)
+      f.fail("device", "the same device as sensors[0] (" + c->sensors[0].device.target +
+                           "): each finger has its own line");
   }
 }
 
@@ -102,9 +122,12 @@ void parseGripper(detail::YamlFields& top, RtConfig* c) {
   detail::YamlFields f = top.mapping("gripper");
   RtGripperConfig& g = c->gripper;
   g.device = deviceField(f, "device");
+  for (int i = 0; i < 2; ++i)
+    if (g.device.scheme == DeviceScheme::Serial && g.device.target == c->sensors[i].device.target)
+      f.fail("device",
+             "the same device as sensors[" + std::to_string(i) + "] (" + g.device.target + ")");
   g.deadline_ms = positiveNumber(f, "deadline_ms", 20.0, 10000);
-  g.reply_timeout_ms = f.has("reply_timeout_ms") ? positiveNumber(f, "reply_timeout_ms", 0, 1000)
-                                                 : f.number("reply_timeout_ms", 0.0);
+  g.reply_timeout_ms = replyTimeout(f);
   g.command_timeout_ms = positiveNumber(f, "command_timeout_ms", 5000.0, 600000);
   g.speed_mm_s = positiveNumber(f, "speed_mm_s", 50.0, 10000);
   g.open_width_mm = f.number("open_width_mm", 0.0);
@@ -278,6 +301,14 @@ RtConfig loadRtConfig(const std::string& path) {
   parseController(top, ctx, &c);
   parseKnowledgeBase(top, ctx, &c);
   parseObject(top, &c);
+  // The controller refuses a step longer than its max_time_step and holds its last force: a
+  // period of at most half of it leaves room for a period that comes late.
+  const double max_dt = c.controllerParams().max_time_step;
+  if (1.0 / c.rate > 0.5 * max_dt)
+    top.fail("rate", "must be at least " + std::to_string(2.0 / max_dt) +
+                         " Hz: the controller refuses time steps above max_time_step = " +
+                         std::to_string(max_dt) + " s, and the period must be at most half of " +
+                         "it; got " + std::to_string(c.rate) + " Hz");
   parseLog(top, ctx, &c);
   parseRest(top, ctx, &c);
   top.checkUnknown();

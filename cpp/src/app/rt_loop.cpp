@@ -542,6 +542,8 @@ bool RtLoop::applyCommand(GraspCommand c, double value, RtReply* reply) noexcept
     if (reply) reply->deferred = true;
     return true;
   } else if (c == GraspCommand::Grasp) {
+    // A grasp while a bias is being taken (after rebias) would fold the grasp load into it.
+    if (!ports_[0].sensor->biased() || !ports_[1].sensor->biased()) return refuse(RtError::Biasing);
     const GraspMode before = ctrl.mode();
     if (!ctrl.grasp(value)) return refuse(RtError::NotAccepted);
     if (before == GraspMode::Open) {
@@ -631,6 +633,7 @@ RtStatus RtLoop::status() const noexcept {
     s.sensors[i].ok = !sensors_[i].bad;
     s.sensors[i].silent_periods = sensors_[i].silent;
     s.sensors[i].valid = sensors_[i].valid;
+    s.sensors[i].biased = ports_[i].sensor->biased();
   }
   s.gripper_status = static_cast<std::uint8_t>(gripper_status_);
   s.gripper_faulted = fault_;

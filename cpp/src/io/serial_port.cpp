@@ -1,11 +1,15 @@
 #include "pivotplan/io/serial_port.hpp"
 
+#include <algorithm>
 #include <cerrno>
+#include <ctime>
 #include <fcntl.h>
 #include <poll.h>
 #include <sys/socket.h>
 #include <termios.h>
 #include <unistd.h>
+
+#include "monotonic_us.hpp"
 
 namespace pivotplan {
 
@@ -30,14 +34,25 @@ bool baudConstant(int baud, speed_t* out) {
 }
 }  // namespace
 
+bool serialBaudSupported(int baud) noexcept {
+  speed_t s;
+  return baudConstant(baud, &s);
+}
+
 IoStatus pollFd(int fd, short events, int timeout_us, int* err) noexcept {
   if (fd < 0) return IoStatus::Closed;
   pollfd p{fd, events, 0};
-  const int ms = timeout_us <= 0 ? 0 : (timeout_us + 999) / 1000;
+  // ppoll: the wait to the microsecond (poll's milliseconds rounded a 0.8 ms wait up to 1 ms,
+  // half a 500 Hz period); after a signal, only what is left of it.
+  const long long deadline = detail::monotonicUs() + (timeout_us > 0 ? timeout_us : 0);
   int r;
-  do {
-    r = ::poll(&p, 1, ms);
-  } while (r < 0 && errno == EINTR);
+  for (;;) {
+    const long long left = std::max(0LL, deadline - detail::monotonicUs());
+    const timespec ts{static_cast<time_t>(left / 1000000),
+                      static_cast<long>(left % 1000000) * 1000};
+    r = ::ppoll(&p, 1, &ts, nullptr);
+    if (!(r < 0 && errno == EINTR)) break;
+  }
   if (r < 0) {
     if (err) *err = errno;
     return IoStatus::IoError;

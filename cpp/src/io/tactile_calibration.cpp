@@ -252,6 +252,7 @@ IoStatus TactileCalibration::evaluate(const double* volts, Wrench* wrench) const
       }
       double s = L.b[o] + ((s0 + s1) + (s2 + s3));
       for (; i < n; ++i) s += w[i] * x[i];
+      finite = finite && std::isfinite(s);  // before the activation: tanh and relu hide it
       if (L.act == Activation::Tanh)
         s = std::tanh(s);
       else if (L.act == Activation::Relu)

@@ -41,7 +41,7 @@ class RtConfigFiles : public ::testing::Test {
            "rate: 500.0\n"
            "sensors:\n"
            "  - {device: \"serial:///dev/null?baud=1000000\", mode: raw, calibration: cal0.txt}\n"
-           "  - {device: \"serial:///dev/null\", mode: framed, calibration: cal1.txt}\n"
+           "  - {device: \"serial:///dev/zero\", mode: framed, calibration: cal1.txt}\n"
            "gripper: {device: \"tcp://127.0.0.1:1000\", deadline_ms: 20}\n"
            "object: E\n"
            "socket: rt.sock\n"
@@ -98,7 +98,7 @@ TEST_F(RtConfigFiles, EachBadFieldIsNamed) {
       {base() + "foo: 1\n", "foo: unknown field (allowed: "},
       {base() + "rate: 400\n", "rate: duplicate key"},
       {edit("mode: raw, ", "mode: raw, baud: 9600, "), "sensors[0].baud: unknown field"},
-      {edit("  - {device: \"serial:///dev/null\", mode: framed, calibration: cal1.txt}\n", ""),
+      {edit("  - {device: \"serial:///dev/zero\", mode: framed, calibration: cal1.txt}\n", ""),
        "sensors: expected a list of exactly two sensors (finger 0, finger 1), got a list of 1"},
       {edit("serial:///dev/null?baud=1000000", "tcp://127.0.0.1:5"),
        "sensors[0].device: the tactile sensor is a serial device"},
@@ -110,6 +110,23 @@ TEST_F(RtConfigFiles, EachBadFieldIsNamed) {
       {edit("rate: 500.0", "rate: \"500\""), "rate: expected a finite number, got '500'"},
       {edit("rate: 500.0", "rate: .inf"), "rate: expected a finite number, got '.inf'"},
       {edit("rate: 500.0", "rate: -5"), "rate: must be in (0, 10000]"},
+      // The controller's max_time_step (20 ms) refuses steps of a 40 Hz loop.
+      {edit("rate: 500.0", "rate: 40"), "rate: must be at least 100.000000 Hz"},
+      {edit("mode: raw, ", "mode: raw, reply_timeout_ms: 0.0004, "),
+       "sensors[0].reply_timeout_ms: must be in [0.001, 1000] (1 us .. 1 s), got 0.000400"},
+      {edit("deadline_ms: 20", "deadline_ms: 20, reply_timeout_ms: 0"),
+       "gripper.reply_timeout_ms: must be in [0.001, 1000]"},
+      {edit("serial:///dev/zero", "serial:///dev/null"),
+       "sensors[1].device: the same device as sensors[0] (/dev/null)"},
+      {edit("tcp://127.0.0.1:1000", "serial:///dev/zero"),
+       "gripper.device: the same device as sensors[1] (/dev/zero)"},
+      {edit("serial:///dev/null?baud=1000000", "serial:///dev/null?baud=1000001"),
+       "sensors[0].device: baud 1000001 is not a rate the serial driver sets"},
+      {edit("tcp://127.0.0.1:1000", "can://can0?id=0x1FFFFFFF"),
+       "gripper.device: CAN id must be below 0x1FFFFFFF"},
+      {edit("tcp://127.0.0.1:1000", "tcp://127.0.0.1:1000?timeout_ms=5"),
+       "gripper.device: device spec 'tcp://127.0.0.1:1000?timeout_ms=5': unknown option "
+       "'timeout_ms' (allowed: none)"},
       {edit("deadline_ms: 20", "deadline_ms: 0"), "gripper.deadline_ms: must be in (0, 10000]"},
       {edit("gripper: {device: \"tcp://127.0.0.1:1000\", deadline_ms: 20}\n", ""),
        "gripper: missing"},

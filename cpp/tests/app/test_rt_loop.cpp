@@ -400,6 +400,34 @@ TEST(RtLoop, RefusedRequestsChangeNothing) {
   EXPECT_EQ(rig.loop->controller().mode(), GraspMode::SlipAvoidance);
 }
 
+TEST(RtLoop, AGraspWaitsForTheBiasARebiasTakes) {
+  // rebias (fingers open) restarts both sensors' bias; a grasp before it is taken would fold
+  // the grasp load into the bias, so the sensors would read about zero on a held object.
+  Rig rig;
+  rig.start();
+  RtRequest rebias;
+  rebias.kind = RtRequestKind::Rebias;
+  ASSERT_TRUE(rig.request(rebias).ok);
+  EXPECT_FALSE(rig.loop->status().sensors[0].biased);
+  const RtReply early = rig.command(GraspCommand::Grasp, 10.0);
+  EXPECT_FALSE(early.ok);
+  EXPECT_EQ(early.error, RtError::Biasing);
+  EXPECT_EQ(rig.loop->controller().mode(), GraspMode::Open);
+  EXPECT_EQ(count(rig.recorder->ids, WsgCommand::Grasp), 0) << "no gripper motion";
+  rig.periodsUntil(1000, [&] {
+    const RtStatus s = rig.loop->status();
+    return s.sensors[0].biased && s.sensors[1].biased;
+  });
+  ASSERT_TRUE(rig.loop->status().sensors[1].biased);
+  graspAndAvoidSlip(rig);
+  // The sensors see the grasp: the measured grasp force (sum over the pads) is the plant's.
+  Wrench w0, w1;
+  rig.plant->fingerWrench(0, &w0);
+  rig.plant->fingerWrench(1, &w1);
+  const double plant_fn = std::abs(w0[0]) + std::abs(w1[0]);
+  EXPECT_NEAR(rig.loop->output().fn_measured, plant_fn, 0.15 * plant_fn);
+}
+
 TEST(RtLoop, SwitchEventsFireFromJointStatesAndAreDeferredInSafeHold) {
   Rig rig;
   rig.start();

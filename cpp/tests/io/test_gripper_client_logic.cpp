@@ -68,6 +68,15 @@ Bytes cat(std::initializer_list<Bytes> parts) {
   return out;
 }
 
+// Waits long enough that a loaded machine does not turn a reply already there into a timeout
+// (a read starts only before the deadline): for tests that count replies across many calls.
+GripperClientOptions patient() {
+  GripperClientOptions o;
+  o.reply_timeout_us = 100000;
+  o.command_timeout_us = 100000;
+  return o;
+}
+
 GripperClientOptions fast() {
   GripperClientOptions o;
   o.reply_timeout_us = 2000;
@@ -111,7 +120,7 @@ TEST(GripperClientLogic, OnlyNewerLateRepliesShowALiveGripper) {
       cat({streamReply(1, 50.0f, 1.0f), streamReply(1, 50.0f, 1.0f), streamReply(2, 49.0f, 2.0f)}),
       streamReply(1, 50.0f, 1.0f),
       streamReply(1, 50.0f, 1.0f)};
-  GripperClient c(fast());
+  GripperClient c(patient());
   c.attach(s);
   WsgStreamState st;
   EXPECT_EQ(c.streamForce(1.0f, &st), IoStatus::Timeout);
@@ -126,7 +135,7 @@ TEST(GripperClientLogic, OnlyNewerLateRepliesShowALiveGripper) {
 
 TEST(GripperClientLogic, LateRepliesCountAcrossTheSequenceWrap) {
   ScriptedStream s;
-  GripperClient c(fast());
+  GripperClient c(patient());
   c.attach(s);
   WsgStreamState st;
   // Run the sequence number up to 65534 with answered requests.

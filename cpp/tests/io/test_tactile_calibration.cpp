@@ -117,6 +117,29 @@ TEST(TactileCalibration, MlpEqualsHandComputation) {
   EXPECT_TRUE(out.isZero());
 }
 
+TEST(TactileCalibration, AnOverflowInsideTheNetworkIsNotOk) {
+  // Finite weights whose sum overflows for these volts: +1e308 x0 + 1e308 x1 - 1e308 x2 -
+  // 1e308 x3 = inf - inf = NaN in the hidden unit. A relu would turn that NaN into 0 and a
+  // tanh an inf into 1, and the output would look like a wrench: it must be an error.
+  const auto w = [](int, int i) { return i < 2 ? 1e308 : i < 4 ? -1e308 : 0.0; };
+  const auto zero = [](int) { return 0.0; };
+  std::vector<double> v(25, 0.0);
+  for (int i = 0; i < 4; ++i) v[i] = 1.0;  // x = 2 (input_scale): each product is 2e308 = inf
+  for (const char* act : {"relu", "tanh"}) {
+    const std::string text = header("mlp", 2) + layer(25, 1, act, w, zero) +
+                             layer(
+                                 1, 6, "linear", [](int, int) { return 1.0; }, zero) +
+                             "end\n";
+    const TactileCalibration c = TactileCalibration::fromText(text);
+    Wrench out;
+    EXPECT_EQ(c.evaluate(v.data(), &out), IoStatus::DeviceError) << act;
+    EXPECT_TRUE(out.isZero()) << act;
+    // Volts for which the sums stay finite evaluate normally.
+    std::vector<double> small(25, 0.0);
+    EXPECT_EQ(c.evaluate(small.data(), &out), IoStatus::Ok) << act;
+  }
+}
+
 struct BadCase {
   std::string text;
   int line;

@@ -5,7 +5,9 @@ from dataclasses import dataclass, field
 from urllib.parse import parse_qs, urlsplit
 
 _DEFAULTS = {"serial": {"baud": 1_000_000}, "tcp": {}, "can": {}}
-_ALLOWED = {"serial": {"baud"}, "tcp": {"timeout_ms"}, "can": {"id", "timeout_ms"}}
+# No timeout option: the deadlines are the drivers' (and the rt config's) reply_timeout_ms and
+# command_timeout_ms.
+_ALLOWED = {"serial": {"baud"}, "tcp": set(), "can": {"id"}}
 
 
 @dataclass(frozen=True)

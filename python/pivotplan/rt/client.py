@@ -99,9 +99,22 @@ class Client:
         """Acknowledge a gripper fault (sends AckFault)."""
         return self.request("ack")
 
-    def rebias(self) -> dict:
-        """Take the sensors' bias again (fingers open, nothing touching)."""
-        return self.request("rebias")
+    def rebias(self, wait: float | None = 5.0) -> dict:
+        """Take the sensors' bias again (fingers open, nothing touching). The loop refuses
+        `grasp` until every sensor is biased; with `wait` [s] this returns once they are (the
+        status then), or raises TimeoutError after that long. wait=None: return at once."""
+        reply = self.request("rebias")
+        if wait is None:
+            return reply
+        end = time.monotonic() + wait
+        while True:
+            status = self.status()
+            if all(s["biased"] for s in status["sensors"]):
+                return status
+            if time.monotonic() > end:
+                raise TimeoutError(f"pivotplan-rt {self.path}: the sensors took no bias in "
+                                   f"{wait} s (status: {status['sensors']})")
+            time.sleep(0.01)
 
     def status(self) -> dict:
         """The loop's status (state, mode, force, lateness, sensors, gripper, events, ...)."""

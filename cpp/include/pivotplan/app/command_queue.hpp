@@ -61,6 +61,7 @@ enum class RtError : std::uint8_t {
   GripperFailed,    ///< a gripper command failed (detail: IoStatus, detail2: WsgStatus)
   AckFailed,        ///< AckFault failed (detail: IoStatus)
   ForceOutOfRange,  ///< grasp / hold force outside [min_force, max_force]
+  Biasing,          ///< the sensors are still taking their bias (after rebias): grasp refused
 };
 
 struct RtSensorStatus {
@@ -68,6 +69,7 @@ struct RtSensorStatus {
   bool ok = true;                    ///< delivering (not the cause of a safe hold)
   std::uint32_t silent_periods = 0;  ///< reads in a row without a valid sample
   std::uint64_t valid = 0;           ///< valid samples since start
+  bool biased = true;                ///< the bias is taken (false for a while after rebias)
 };
 
 /// The loop's state for `status` (and the tests).

@@ -16,7 +16,6 @@ struct DeviceSpec {
   int baud = 1000000;        ///< serial rate [bit/s] (the tactile sensor's default)
   bool baud_given = false;   ///< ?baud= was in the spec
   std::uint32_t can_id = 0;  ///< CAN identifier of the requests
-  int timeout_ms = 0;        ///< ?timeout_ms= (tcp, can; 0: not given)
   std::string text;          ///< the spec as written
 };
 

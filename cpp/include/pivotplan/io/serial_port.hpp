@@ -33,7 +33,11 @@ class SerialPort final : public ByteStream {
   int fd_ = -1;
 };
 
-/// Wait until fd is readable (events POLLIN) or writable (POLLOUT) for at most timeout_us;
+/// True if `baud` [bit/s] is a rate SerialPort::open can set (the standard rates it lists).
+bool serialBaudSupported(int baud) noexcept;
+
+/// Wait until fd is readable (events POLLIN) or writable (POLLOUT) for at most timeout_us [us]
+/// (ppoll: to the microsecond, a signal does not restart the wait);
 /// Ok, Timeout, Closed (POLLHUP/POLLERR) or IoError. Shared by the fd-based transports.
 IoStatus pollFd(int fd, short events, int timeout_us, int* err) noexcept;
 /// ByteStream::read on a non-blocking fd (serial line, pty, socket): waits up to timeout_us
