@@ -243,58 +243,54 @@ void expectNoCommandsUntilAck(Rig& rig) {
   EXPECT_EQ(rig.recorder->ids.back(), kStreamForce) << "streaming again";
 }
 
-TEST(RtLoop, GripperSilenceFaultsAfterTheDeadline) {
+// Holds the object, then injects `fault` into the gripper before every period until the loop
+// faults (at most 500 periods). Checks the fault is GripperSilent after the 120 ms deadline and
+// that nothing is sent until ack; returns the periods it took and the client's counters before
+// and after.
+struct SilentRun {
+  int periods = 0;
+  GripperClientStats before, after;
+};
+SilentRun runUntilSilentFault(const GripperFaults& fault) {
   RigOptions o;
   o.gripper_reply_timeout_us = 50000;
   o.gripper_deadline_ms = 120.0;
   Rig rig(o);
   rig.start();
   graspAndAvoidSlip(rig);
-  int k = 0;
-  for (; k < 500 && rig.loop->state() != RtState::Fault; ++k) {
-    GripperFaults f;
-    f.silent = true;
-    rig.emulator->inject(f);
+  SilentRun r;
+  r.before = rig.gripper->stats();
+  for (; r.periods < 500 && rig.loop->state() != RtState::Fault; ++r.periods) {
+    rig.emulator->inject(fault);
     rig.periods(1);
   }
-  ASSERT_EQ(rig.loop->state(), RtState::Fault);
-  EXPECT_GE(k, 2) << "one silent period is not a fault";
+  r.after = rig.gripper->stats();
+  EXPECT_EQ(rig.loop->state(), RtState::Fault);
   const RtStatus s = rig.loop->status();
-  ASSERT_TRUE(s.has_fault);
-  EXPECT_EQ(s.last_fault.code, RtEventCode::GripperSilent);
+  EXPECT_TRUE(s.has_fault);
+  EXPECT_EQ(s.last_fault.code, RtEventCode::GripperSilent) << describeEvent(s.last_fault);
   EXPECT_GT(s.last_fault.value, 120.0);
   EXPECT_NE(describeEvent(s.last_fault).find("fault: gripper silent for "), std::string::npos);
   expectNoCommandsUntilAck(rig);
+  return r;
+}
+
+TEST(RtLoop, GripperSilenceFaultsAfterTheDeadline) {
+  GripperFaults f;
+  f.silent = true;
+  EXPECT_GE(runUntilSilentFault(f).periods, 2) << "one silent period is not a fault";
 }
 
 TEST(RtLoop, AGripperReplayingOneOldReplyIsSilent) {
   // Each streaming request is answered with the last streaming reply again (an old sequence
-  // number): the client skips them as stale, and since none is newer than the last, none is an
-  // answer. The deadline runs out as if the gripper were silent.
-  RigOptions o;
-  o.gripper_reply_timeout_us = 50000;
-  o.gripper_deadline_ms = 120.0;
-  Rig rig(o);
-  rig.start();
-  graspAndAvoidSlip(rig);
-  const std::uint64_t stale0 = rig.gripper->stats().stale_replies;
-  const std::uint64_t late0 = rig.gripper->stats().late_replies;
-  int k = 0;
-  for (; k < 500 && rig.loop->state() != RtState::Fault; ++k) {
-    GripperFaults f;
-    f.replay = true;
-    rig.emulator->inject(f);
-    rig.periods(1);
-  }
-  ASSERT_EQ(rig.loop->state(), RtState::Fault);
-  EXPECT_GE(k, 2) << "one unanswered period is not a fault";
-  const RtStatus s = rig.loop->status();
-  ASSERT_TRUE(s.has_fault);
-  EXPECT_EQ(s.last_fault.code, RtEventCode::GripperSilent) << describeEvent(s.last_fault);
-  EXPECT_GT(s.last_fault.value, 120.0);
-  EXPECT_GE(rig.gripper->stats().stale_replies - stale0, static_cast<std::uint64_t>(k));
-  EXPECT_EQ(rig.gripper->stats().late_replies, late0);  // the replayed reply is the last one
-  expectNoCommandsUntilAck(rig);
+  // number): the client skips them as stale, and since none is newer than the last request
+  // answered, none is an answer. The deadline runs out as if the gripper were silent.
+  GripperFaults f;
+  f.replay = true;
+  const SilentRun r = runUntilSilentFault(f);
+  EXPECT_GE(r.periods, 2) << "one unanswered period is not a fault";
+  EXPECT_GE(r.after.stale_replies - r.before.stale_replies, static_cast<std::uint64_t>(r.periods));
+  EXPECT_EQ(r.after.late_replies, r.before.late_replies);
 }
 
 TEST(RtLoop, AGripperSlowerThanThePeriodsWaitIsNotSilent) {
