@@ -172,5 +172,5 @@ def test_the_closing_frame_of_each_axis(tmp_path):
 
 def test_a_closing_axis_along_the_approach_axis_is_refused_by_name():
     urdf = pp.data_path("urdf/donbot.urdf")
-    with pytest.raises(ValueError, match=r"pivot_axis_T.*perpendicular.*approach axis z_T"):
+    with pytest.raises(ValueError, match=r"pivot_axis.*perpendicular.*approach axis z"):
         pp.RobotModel.from_urdf(urdf, "map", "tool_frame", pivot_axis=[0.0, 0.6, 0.8])

@@ -174,12 +174,18 @@ def test_trapezoidal_motion_matches_its_closed_form():
 @pytest.mark.parametrize("option,bad", [("--true-mu", 0.0), ("--true-mu", -0.5),
                                         ("--true-mu", float("nan")), ("--true-mu", 11.0),
                                         ("--ramp", 0.0), ("--ramp", 0.7), ("--ramp", float("nan"))])
-def test_physics_sweep_options_out_of_range_are_refused_naming_the_option(option, bad, tmp_path):
+def test_physics_sweep_options_out_of_range_are_refused_naming_the_option(option, bad, tmp_path,
+                                                                          capsys):
     import argparse
     parser = argparse.ArgumentParser()
     stability.add_arguments(parser)
     out = tmp_path / "out"
-    args = parser.parse_args([option, str(bad), "--out", str(out), "--no-plots"])
+    with pytest.raises(SystemExit):  # the option's type refuses it
+        parser.parse_args([option, str(bad), "--out", str(out), "--no-plots"])
+    assert f"argument {option}: must be" in capsys.readouterr().err
+    # and run() itself, given the value another way (a Namespace made in code)
+    args = parser.parse_args(["--out", str(out), "--no-plots"])
+    setattr(args, option[2:].replace("-", "_"), bad)
     with pytest.raises(ValueError, match=option):
         stability.run(args)
     assert not out.exists()  # refused before anything is written

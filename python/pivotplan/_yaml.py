@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 import re
+import reprlib
 from pathlib import Path
 from typing import Any
 
@@ -15,6 +16,29 @@ class SchemaError(ValueError):
 
 # Numbers YAML 1.1 reads as strings ("1e6", "-2.5E-3"): accepted as numbers, as YAML 1.2 does.
 _FLOAT_TEXT = re.compile(r"^[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)$")
+
+
+# Error messages echo a bad value bounded: a few aliases make a 500-byte file a value whose repr
+# is hundreds of MB.
+_ECHO_LIMIT = 80
+_echo_repr = reprlib.Repr()
+_echo_repr.maxlevel = 3
+_echo_repr.maxlist = _echo_repr.maxtuple = _echo_repr.maxset = 10
+_echo_repr.maxdict = 6
+_echo_repr.maxstring = _echo_repr.maxother = _echo_repr.maxlong = _ECHO_LIMIT
+
+
+def show(v: Any, limit: int = _ECHO_LIMIT) -> str:
+    """repr(v) for an error message, at most `limit` characters (cut with "..."); bounded work
+    however big or deeply nested v is."""
+    text = _echo_repr.repr(v)
+    return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+# At most this many nodes once aliases are expanded, more than the file's own nodes: an alias
+# bomb (ten lists of ten aliases of the previous, eight deep: 10^8 nodes from 500 bytes) is
+# refused before anything walks it.
+MAX_ALIAS_EXPANSION = 100_000
 
 
 # libyaml's parser when PyYAML has it (8x faster on the scene files), else PyYAML's own.
@@ -36,6 +60,56 @@ class _StrictLoader(_SafeLoader):
         finally:
             self._compose_depth -= 1
 
+    def get_single_node(self):
+        node = super().get_single_node()
+        if node is not None:
+            _check_alias_expansion(node)
+        return node
+
+
+def _check_alias_expansion(root) -> None:
+    """Refuse a document whose aliases expand it by more than MAX_ALIAS_EXPANSION nodes, or
+    refer to themselves (infinite expansion). Iterative, each distinct node visited once."""
+    expanded: dict[int, int] = {}  # id(node) -> node count with aliases expanded
+    open_ids: set[int] = set()
+    stack = [(root, False)]
+    while stack:
+        node, done = stack.pop()
+        key = id(node)
+        children = _children(node)
+        if done:
+            open_ids.discard(key)
+            n = 1 + sum(expanded[id(c)] for c in children)
+            expanded[key] = n
+            if n - len(expanded) > MAX_ALIAS_EXPANSION:
+                raise yaml.composer.ComposerError(
+                    None, None, f"aliases expand to more than {MAX_ALIAS_EXPANSION} nodes "
+                    "beyond the file's own (an alias bomb?)", node.start_mark)
+            continue
+        if key in expanded:
+            continue
+        if key in open_ids:
+            raise yaml.composer.ComposerError(None, None, "an alias refers to the node that "
+                                              "contains it (a recursive structure)",
+                                              node.start_mark)
+        open_ids.add(key)
+        stack.append((node, True))
+        for c in children:
+            if id(c) in open_ids:
+                raise yaml.composer.ComposerError(None, None, "an alias refers to the node "
+                                                  "that contains it (a recursive structure)",
+                                                  c.start_mark)
+            if id(c) not in expanded:
+                stack.append((c, False))
+
+
+def _children(node) -> list:
+    if isinstance(node, yaml.SequenceNode):
+        return node.value
+    if isinstance(node, yaml.MappingNode):
+        return [x for pair in node.value for x in pair]
+    return []
+
 
 def _mapping(loader, node, deep=False):
     if not hasattr(loader, "_depth"):
@@ -50,7 +124,7 @@ def _mapping(loader, node, deep=False):
             key = loader.construct_object(key_node, deep=deep)
             if key in seen:
                 raise yaml.constructor.ConstructorError(
-                    None, None, f"duplicate key {key!r}", key_node.start_mark)
+                    None, None, f"duplicate key {show(key)}", key_node.start_mark)
             seen.add(key)
         return _SafeLoader.construct_mapping(loader, node, deep=deep)
     finally:
@@ -58,6 +132,17 @@ def _mapping(loader, node, deep=False):
 
 
 _StrictLoader.add_constructor(yaml.resolver.BaseResolver.DEFAULT_MAPPING_TAG, _mapping)
+
+
+def _int(loader, node):
+    try:
+        return _SafeLoader.construct_yaml_int(loader, node)
+    except ValueError:  # Python refuses ints of more than 4300 digits
+        raise yaml.constructor.ConstructorError(None, None, "an integer too long to read",
+                                                node.start_mark) from None
+
+
+_StrictLoader.add_constructor("tag:yaml.org,2002:int", _int)
 
 
 def load_yaml(path: str | Path) -> Any:
@@ -136,22 +221,22 @@ class Fields:
                nonnegative: bool = False) -> float:
         v = _as_number(self._get(key, _REQUIRED if default is None else default))
         if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise SchemaError(f"{self.where}.{key}: expected a finite number, got {v!r}")
+            raise SchemaError(f"{self.where}.{key}: expected a finite number, got {show(v)}")
         if positive and not v > 0:
-            raise SchemaError(f"{self.where}.{key}: must be > 0, got {v!r}")
+            raise SchemaError(f"{self.where}.{key}: must be > 0, got {show(v)}")
         if nonnegative and not v >= 0:
-            raise SchemaError(f"{self.where}.{key}: must be >= 0, got {v!r}")
+            raise SchemaError(f"{self.where}.{key}: must be >= 0, got {show(v)}")
         return float(v)
 
     def vector(self, key: str, n: int, default: Any = None) -> list[float]:
         v = self._get(key, _REQUIRED if default is None else default)
         if not isinstance(v, (list, tuple)) or len(v) != n:
-            raise SchemaError(f"{self.where}.{key}: expected a list of {n} numbers, got {v!r}")
+            raise SchemaError(f"{self.where}.{key}: expected a list of {n} numbers, got {show(v)}")
         out = []
         for i, x in enumerate(v):
             x = _as_number(x)
             if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
-                raise SchemaError(f"{self.where}.{key}[{i}]: expected a finite number, got {x!r}")
+                raise SchemaError(f"{self.where}.{key}[{i}]: expected a finite number, got {show(x)}")
             out.append(float(x))
         return out
 
@@ -160,16 +245,16 @@ class Fields:
         refused."""
         v = self._get(key, supported)
         if isinstance(v, bool) or v != supported:
-            raise SchemaError(f"{self.where}.{key}: version {v!r} is not supported "
+            raise SchemaError(f"{self.where}.{key}: version {show(v)} is not supported "
                               f"(this pivotplan reads version {supported})")
         return supported
 
     def string(self, key: str, default: Any = None, choices: tuple[str, ...] | None = None) -> str:
         v = self._get(key, _REQUIRED if default is None else default)
         if not isinstance(v, str):
-            raise SchemaError(f"{self.where}.{key}: expected a string, got {v!r}")
+            raise SchemaError(f"{self.where}.{key}: expected a string, got {show(v)}")
         if choices and v not in choices:
-            raise SchemaError(f"{self.where}.{key}: {v!r} is not one of {', '.join(choices)}")
+            raise SchemaError(f"{self.where}.{key}: {show(v)} is not one of {', '.join(choices)}")
         return v
 
     def mapping(self, key: str, default: Any = None) -> "Fields":
@@ -179,13 +264,32 @@ class Fields:
     def raw(self, key: str, default: Any = None) -> Any:
         return self._get(key, _REQUIRED if default is None else default)
 
+    def names(self) -> list[str]:
+        """The keys of a mapping whose keys are names (objects, spots, links): each must be a
+        non-empty string. YAML reads an unquoted 1 as a number and ~ as null, which str() would
+        turn into "1" (merging with a quoted "1") and "None"."""
+        for key in self.data:
+            if not isinstance(key, str):
+                raise SchemaError(f"{self.where}: key {show(key)} is a {_yaml_type(key)}, not a "
+                                  f"name (a string; in YAML, quote it)")
+            if not key.strip():
+                raise SchemaError(f"{self.where}: key {key!r} is an empty name")
+        return list(self.data)
+
     def check_unknown(self) -> None:
-        unknown = sorted(set(self.data) - self._used)
+        unknown = sorted(set(self.data) - self._used, key=str)  # keys may be str and int
         if unknown:
-            raise SchemaError(f"{self.where}: unknown field(s) {', '.join(map(str, unknown))}")
+            names = ", ".join(k if isinstance(k, str) and len(k) <= _ECHO_LIMIT else show(k)
+                              for k in unknown)
+            raise SchemaError(f"{self.where}: unknown field(s) {names}")
 
 
 _REQUIRED = object()
+
+
+def _yaml_type(v: Any) -> str:
+    return {type(None): "null", bool: "boolean", int: "number", float: "number"}.get(
+        type(v), type(v).__name__)
 
 
 def _as_number(v: Any) -> Any:

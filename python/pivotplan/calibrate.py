@@ -24,6 +24,7 @@ HELP = "fit a tactile sensor calibration (linear, quadratic, mlp) from a recordi
 AXES = ("fx", "fy", "fz", "mx", "my", "mz")
 N_TAXELS = 25
 MAGIC = "pivotplan-tactile-calibration 1"
+MIN_ROWS = 10  # samples a recording needs at least
 
 
 @dataclass
@@ -79,8 +80,9 @@ def load_recording(path) -> tuple[np.ndarray, np.ndarray]:
     want = [f"v{i}" for i in range(N_TAXELS)] + list(AXES)
     if header != want:
         raise ValueError(f"{path}: header must be {','.join(want)}")
-    if data.shape[0] < 10 or data.shape[1] != 31:
-        raise ValueError(f"{path}: expected at least 10 rows of 31 values, got {data.shape}")
+    if data.shape[0] < MIN_ROWS or data.shape[1] != 31:
+        raise ValueError(f"{path}: expected at least {MIN_ROWS} rows of 31 values, "
+                         f"got {data.shape}")
     if not np.all(np.isfinite(data)):
         row = int(np.argwhere(~np.isfinite(data))[0, 0]) + 2
         raise ValueError(f"{path}: line {row} has a value that is not finite")
@@ -238,7 +240,22 @@ def _line(key: str, values) -> str:
     return key + "".join(f" {float(x):.17g}" for x in values)
 
 
+def check_finite(cal: Calibration, what: str) -> None:
+    """ValueError naming `what` and the first non-finite part of the model (a fit of values
+    so large that its sums overflow gives inf / nan)."""
+    parts = [("input_offset", cal.input_offset), ("input_scale", cal.input_scale),
+             ("output_offset", cal.output_offset), ("output_scale", cal.output_scale)]
+    parts += [(f"layer {k} {name}", a) for k, (W, b, _) in enumerate(cal.layers)
+              for name, a in (("weights", W), ("biases", b))]
+    for name, a in parts:
+        if not np.all(np.isfinite(a)):
+            raise ValueError(f"{what}: {name} is not finite (inf or nan); nothing written")
+
+
 def write_calibration(path, cal: Calibration, comment: str = "") -> None:
+    """Write the file format; ValueError naming the file, and nothing written, if any number of
+    the model is not finite (the C++ loader would refuse the file)."""
+    check_finite(cal, f"{path}: the {cal.kind} calibration")
     lines = [MAGIC]
     lines += [f"# {c}" for c in comment.splitlines()]
     lines += [f"model {cal.kind}", _line("input_offset", cal.input_offset),
@@ -273,19 +290,27 @@ def read_calibration(path) -> Calibration:
 
 # --- command line -------------------------------------------------------------------------
 def add_arguments(p: argparse.ArgumentParser) -> None:
+    from ._args import integer, number
     p.add_argument("recording", nargs="?", help="CSV recording (v0..v24, fx..mz)")
     p.add_argument("--model", choices=["linear", "quadratic", "mlp", "all"], default="all")
     p.add_argument("--out", default="results/calibration",
                    help="output file (one model) or directory (all): <dir>/<model>.txt")
-    p.add_argument("--holdout", type=float, default=0.2, help="held-out fraction (0-0.9)")
-    p.add_argument("--epochs", type=int, default=800, help="mlp training epochs")
-    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--holdout", type=number(0.0, 0.9, lo_open=True, hi_open=True), default=0.2,
+                   help="held-out fraction, in (0, 0.9)")
+    p.add_argument("--epochs", type=integer(1), default=800, help="mlp training epochs (>= 1)")
+    p.add_argument("--seed", type=integer(0), default=0)
     p.add_argument("--make-recording", metavar="CSV",
                    help="write an emulator recording to CSV (then fit it unless no --model)")
-    p.add_argument("--samples", type=int, default=4000, help="samples of --make-recording")
+    p.add_argument("--samples", type=integer(MIN_ROWS), default=4000,
+                   help=f"samples of --make-recording (>= {MIN_ROWS})")
 
 
 def run(args: argparse.Namespace) -> int:
+    if not (isinstance(args.epochs, int) and args.epochs >= 1):
+        raise SystemExit(f"pivotplan calibrate: --epochs must be an integer >= 1, got {args.epochs}")
+    if args.make_recording and not (isinstance(args.samples, int) and args.samples >= MIN_ROWS):
+        raise SystemExit(f"pivotplan calibrate: --samples must be an integer >= {MIN_ROWS}, "
+                         f"got {args.samples}")
     if args.make_recording:
         V, W = make_emulator_recording(args.samples, seed=args.seed + 1)
         Path(args.make_recording).parent.mkdir(parents=True, exist_ok=True)
@@ -302,7 +327,10 @@ def run(args: argparse.Namespace) -> int:
     models = ["linear", "quadratic", "mlp"] if args.model == "all" else [args.model]
     out = Path(args.out)
     for name in models:
-        cal = fit(V[tr], W[tr], name, epochs=args.epochs, seed=args.seed)
+        with np.errstate(all="ignore"):  # overflow ends as inf / nan: refused just below
+            cal = fit(V[tr], W[tr], name, epochs=args.epochs, seed=args.seed)
+        check_finite(cal, f"the {name} model fitted from {args.recording} (values too large "
+                          f"for the fit?)")
         err = errors(cal, V[te], W[te])
         path = out / f"{name}.txt" if args.model == "all" or out.suffix == "" else out
         path.parent.mkdir(parents=True, exist_ok=True)

@@ -15,6 +15,10 @@ def _cmd_model(args: argparse.Namespace) -> int:
         model = pp.RobotModel.from_urdf(args.urdf, args.root, args.tip)
     else:
         model = pp.RobotModel.default()
+    if model.dof == 0:
+        raise ValueError(f"{args.urdf}: the chain {model.root} -> {model.tip} has no moving "
+                         f"joints (--root and --tip must be different links with a joint "
+                         f"between them)")
     print(f"robot: {model.source}")
     print(f"chain: {model.root} -> {model.tip}, {model.dof} dofs")
     print(f"{'joint':24s} {'type':11s} {'lower':>9s} {'upper':>9s} {'vel':>6s}")
@@ -44,6 +48,7 @@ def _cmd_model(args: argparse.Namespace) -> int:
 
 def build_parser() -> argparse.ArgumentParser:
     from . import __version__
+    from ._args import nonempty
     from .experiments import EXPERIMENTS, load
 
     parser = argparse.ArgumentParser(
@@ -56,8 +61,8 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("model", help="print a robot's chain, limits and a kinematics check")
     p.add_argument("--urdf", help="URDF file (default: the bundled robot)")
-    p.add_argument("--root", default="map", help="root link (with --urdf)")
-    p.add_argument("--tip", default="tool_frame", help="tip link (with --urdf)")
+    p.add_argument("--root", default="map", type=nonempty, help="root link (with --urdf)")
+    p.add_argument("--tip", default="tool_frame", type=nonempty, help="tip link (with --urdf)")
     p.set_defaults(func=_cmd_model)
 
     try:

@@ -14,10 +14,12 @@ HELP = "replenish the bundled shelf with objects A-D from the floor (the main jo
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
+    from ._args import nonempty
     p.add_argument("--scene", default="shelf",
                    help="a bundled scene name (data/scenes/NAME.yaml) or a scene YAML path")
     p.add_argument("--objects", default="A,B,C,D", help="comma-separated objects, in order")
-    p.add_argument("--solver", default="", help="QP backend (daqp, proxqp, ipopt; default: daqp)")
+    p.add_argument("--solver", default=None, type=nonempty,
+                   help="QP backend (daqp, proxqp, ipopt; default: daqp)")
     p.add_argument("--out", default="results/demo", help="output directory")
     p.add_argument("--no-sim", action="store_true",
                    help="skip executing each plan with the grasp controller in the simulator")
@@ -44,7 +46,7 @@ def run(args: argparse.Namespace) -> int:
              else bundled_scene(args.scene))
     robot = pp.RobotModel.default()
     options = pp.PlannerOptions()
-    options.solver = args.solver
+    options.solver = args.solver or ""  # "": the default backend
     planner = pp.Planner(robot, scene, options)
     furniture = scene.copy()  # the world before the items: what the replay draws as static
     for name in args.objects.split(","):

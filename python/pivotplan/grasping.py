@@ -2,6 +2,7 @@
 controllers and simulators for knowledge-base objects, scripted tool motions, plots."""
 from __future__ import annotations
 
+import contextlib
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -41,10 +42,16 @@ class GripperConfig:
         for i, p in enumerate(pads_raw):
             f = Fields(p, f"{path}.pads[{i}]")
             delta = f.number("delta", positive=True)
+            if not delta <= MAX_PAD_DELTA:
+                raise SchemaError(f"{f.where}.delta: must be in (0, {MAX_PAD_DELTA:g}] m/N^gamma, "
+                                  f"got {delta}")
             gamma = f.number("gamma")
             if not 0 < gamma < 1:
                 raise SchemaError(f"{f.where}.gamma: must be in (0, 1), got {gamma}")
             k = f.number("k", positive=True)
+            if not PAD_K_RANGE[0] <= k <= PAD_K_RANGE[1]:
+                raise SchemaError(f"{f.where}.k: must be in [{PAD_K_RANGE[0]:g}, "
+                                  f"{PAD_K_RANGE[1]:g}], got {k}")
             f.check_unknown()
             pads.append({"delta": delta, "gamma": gamma, "k": k})
         sections = {}
@@ -54,6 +61,8 @@ class GripperConfig:
             for k in _POSITIVE.get(name, ()):
                 if not sections[name][k] > 0:
                     raise SchemaError(f"{f.where}.{k}: must be > 0, got {sections[name][k]}")
+            for k, lo, hi, brackets in _RANGES.get(name, ()):
+                _check_range(f.where, sections[name], k, lo, hi, brackets)
             f.check_unknown()
         top.check_unknown()
         return cls(tuple(pads), sections["controller"], sections["gripper"], sections["sensor"],
@@ -77,12 +86,26 @@ class GripperConfig:
         return p
 
     def make_controller(self, obj, mu: float | None = None, combine: str = "Sum"):
-        return _core.SlipController(self.controller_params(obj, mu, combine))
+        """The SlipController of this config for `obj`; ValueError naming the config file and
+        the object if the C++ validator refuses the pair."""
+        with self._named(obj):
+            return _core.SlipController(self.controller_params(obj, mu, combine))
 
     def make_sim(self, obj, seed: int = 1, noise: bool = True, **true_overrides):
         """GraspSim of the object: true contact = knowledge-base mu, pad 0 and the contact
         section; keyword arguments override GraspSimParams fields."""
-        return _core.GraspSim(*self.sim_parts(obj, seed, noise, **true_overrides))
+        with self._named(obj):
+            return _core.GraspSim(*self.sim_parts(obj, seed, noise, **true_overrides))
+
+    @contextlib.contextmanager
+    def _named(self, obj):
+        """A C++ validator's refusal (a ValueError) prefixed by this config's file and the
+        object (the two inputs it was built from)."""
+        try:
+            yield
+        except ValueError as exc:  # the same type (InputError), the message prefixed
+            raise type(exc)(f"{self.source} with object {getattr(obj, 'name', '?')!r}: "
+                            f"{exc}") from None
 
     def sim_parts(self, obj, seed: int = 1, noise: bool = True, **true_overrides):
         """What make_sim builds its GraspSim of: (GraspSimParams, ObjectModel,
@@ -115,6 +138,42 @@ _SECTIONS = {
     "gripper": ("stiffness", "max_speed", "force_gain", "lag", "delay", "max_opening"),
     "sensor": ("rate", "force_noise", "torque_noise", "force_bias", "torque_bias"),
 }
+# The C++ validators' bounds (contact_model.hpp, slip_controller.cpp, grasp_sim.cpp,
+# gripper_model.cpp; pivotplan-rt's rt_config.cpp for grasp_force), with the file's names. A
+# bound that names a field is that field's value.
+MAX_PAD_DELTA = 0.1
+PAD_K_RANGE = (0.5, 1000.0)
+
+
+_RANGES = {  # (field, low, high, brackets); "[" / "]" include the bound, "(" / ")" do not
+    "controller": [("safety_gain", 1.0, 10.0, "[]"),
+                   ("pivot_gain", 1.0, "safety_gain", "[]"),
+                   # below max_wrench (400 N, the controller's default: larger is implausible),
+                   # not below approach_force (0.5 N, the force while closing)
+                   ("max_force", "min_force", 400.0, "()"),
+                   ("max_force", 0.5, 400.0, "[)"),
+                   ("grasp_force", "min_force", "max_force", "[]"),
+                   ("contact_force", 0.0, "max_force", "()")],
+    "contact": [("static_ratio", 1.0, 2.0, "[]"), ("pad_radius", 0.0, 0.1, "(]"),
+                ("shear_modulus", 0.0, 1e9, "[]")],
+    "gripper": [("delay", 0.0, 1.0, "[)")],
+}
+
+
+def _check_range(where: str, values: dict, key: str, lo, hi, brackets: str) -> None:
+    def bound(b):
+        return (b, values[b]) if isinstance(b, str) else (None, b)
+    (lo_name, lo_v), (hi_name, hi_v) = bound(lo), bound(hi)
+    v = values[key]
+    ok = ((lo_v <= v if brackets[0] == "[" else lo_v < v)
+          and (v <= hi_v if brackets[1] == "]" else v < hi_v))
+    if not ok:
+        def text(name, x):
+            return f"{name} = {x:g}" if name else f"{x:g}"
+        raise SchemaError(f"{where}.{key}: must be in {brackets[0]}{text(lo_name, lo_v)}, "
+                          f"{text(hi_name, hi_v)}{brackets[1]}, got {v:g}")
+
+
 _CONTACT_FIELD = {"shear_modulus": "pad_shear_modulus"}  # YAML key -> GraspSimParams field
 _POSITIVE = {"controller": ("safety_gain", "min_force", "max_force", "ramp_rate", "leak_time",
                             "contact_force"),

@@ -23,6 +23,9 @@ from ._core import ObjectModel, Shape, ShapeType
 from ._data import data_path
 from ._yaml import Fields, SchemaError, load_yaml
 
+# Upper bound of a friction coefficient (GraspSimParams.mu, cpp/src/sim/grasp_sim.cpp).
+MAX_MU = 10.0
+
 ObjectInfo = ObjectModel  # the old name of the knowledge base's object type
 
 
@@ -70,8 +73,8 @@ class KnowledgeBase:
         top.version()
         objs = top.mapping("objects")
         out: dict[str, ObjectModel] = {}
-        for name in objs.data:
-            out[str(name)] = _parse_object(str(name), objs.mapping(name))
+        for name in objs.names():
+            out[name] = _parse_object(name, objs.mapping(name))
         top.check_unknown()
         if not out:
             raise SchemaError(f"{path}.objects: no objects")
@@ -116,6 +119,9 @@ def _parse_object(name: str, f: Fields) -> ObjectModel:
     X_OS = np.eye(4)
     X_OS[:3, 3] = f.vector("shape_center", 3, list(cog))
     mu = f.number("mu", positive=True)
+    if not mu <= MAX_MU:
+        raise SchemaError(f"{f.where}.mu: must be in (0, {MAX_MU:g}] (the grasp simulator's "
+                          f"range), got {mu:g}")
     width = f.number("width", size[0], positive=True)
     inertia = f.number("inertia", nonnegative=True) if f.has("inertia") else math.nan
     f.check_unknown()

@@ -32,38 +32,137 @@ REQUEST_FIELDS = ("pregrasp_distance", "lift_height", "preplace_distance", "retr
 
 
 # -- goals for Planner.plan ----------------------------------------------------------------------
+# A goal is a dict: "kind" and the kind's fields (required, optional). check_goal enforces it;
+# the helpers below build checked goals.
+GOAL_FIELDS = {"position": ({"frame", "target"}, {"point"}),
+               "orientation": ({"frame", "target"}, set()),
+               "axis": ({"frame", "axis", "direction"}, set()),
+               "joint": ({"targets"}, set())}
+
+
 def position_goal(frame: str, target, point=None) -> dict:
     """Point `point` of `frame` (in the frame, default its origin) to `target` in W [m]."""
-    return {"kind": "position", "frame": frame, "target": _vec(target, 3, "position target"),
-            "point": None if point is None else _vec(point, 3, "position point")}
+    return check_goal({"kind": "position", "frame": frame, "target": target, "point": point},
+                      "position_goal")
 
 
 def orientation_goal(frame: str, R_WGoal) -> dict:
-    """Orientation of `frame` to the rotation matrix R_WGoal."""
-    return {"kind": "orientation", "frame": frame, "target": np.asarray(R_WGoal, float)}
+    """Orientation of `frame` to the rotation matrix R_WGoal (3x3, orthonormal, det +1)."""
+    return check_goal({"kind": "orientation", "frame": frame, "target": R_WGoal},
+                      "orientation_goal")
 
 
 def pose_goal(frame: str, X_WGoal) -> list[dict]:
-    """Position and orientation of `frame` to the 4x4 pose X_WGoal."""
-    X = np.asarray(X_WGoal, float)
+    """Position and orientation of `frame` to the 4x4 pose X_WGoal (a rigid transform)."""
+    X = _matrix(X_WGoal, 4, "pose_goal.X_WGoal")
+    if not np.allclose(X[3], [0.0, 0.0, 0.0, 1.0], rtol=0, atol=1e-9):
+        raise ValueError(f"pose_goal.X_WGoal: the last row must be [0, 0, 0, 1], "
+                         f"got {X[3].tolist()}")
+    _rotation(X[:3, :3], "pose_goal.X_WGoal[:3, :3]")
     return [position_goal(frame, X[:3, 3]), orientation_goal(frame, X[:3, :3])]
 
 
 def axis_goal(frame: str, axis, direction) -> dict:
     """Axis `axis` of `frame` (in the frame) aligned with `direction` in W; free about it."""
-    return {"kind": "axis", "frame": frame, "axis": _vec(axis, 3, "axis"),
-            "direction": _vec(direction, 3, "axis direction")}
+    return check_goal({"kind": "axis", "frame": frame, "axis": axis, "direction": direction},
+                      "axis_goal")
 
 
 def joint_goal(targets: dict[str, float]) -> dict:
     """Joint positions by name [rad or m]."""
-    return {"kind": "joint", "targets": dict(targets)}
+    return check_goal({"kind": "joint", "targets": targets}, "joint_goal")
+
+
+def check_goal(goal, where: str = "goal") -> dict:
+    """The goal dict with its values normalised (numpy arrays, float targets); ValueError naming
+    `where` and the field for an unknown kind, a missing or unknown field, or a value of the
+    wrong type, shape or range."""
+    from ._yaml import show
+    if not isinstance(goal, dict):
+        raise ValueError(f"{where}: expected a goal dict (position_goal, orientation_goal, "
+                         f"axis_goal, joint_goal), got {show(goal)}")
+    kind = goal.get("kind")
+    if kind not in GOAL_FIELDS:
+        raise ValueError(f"{where}.kind: expected one of {', '.join(GOAL_FIELDS)}, "
+                         f"got {show(kind)}")
+    required, optional = GOAL_FIELDS[kind]
+    missing = sorted(required - set(goal))
+    if missing:
+        raise ValueError(f"{where}: missing field(s) {', '.join(missing)} of a {kind} goal")
+    unknown = sorted(set(map(str, goal)) - required - optional - {"kind"})
+    if unknown:
+        raise ValueError(f"{where}: unknown field(s) {', '.join(unknown)} of a {kind} goal "
+                         f"(fields: {', '.join(sorted(required | optional))})")
+    out = {"kind": kind}
+    if "frame" in required:
+        frame = goal["frame"]
+        if not isinstance(frame, str) or not frame:
+            raise ValueError(f"{where}.frame: expected a frame (link) name, got {show(frame)}")
+        out["frame"] = frame
+    if kind == "position":
+        out["target"] = _vec(goal["target"], 3, f"{where}.target")
+        out["point"] = (None if goal.get("point") is None
+                        else _vec(goal["point"], 3, f"{where}.point"))
+    elif kind == "orientation":
+        out["target"] = _rotation(goal["target"], f"{where}.target")
+    elif kind == "axis":
+        for key in ("axis", "direction"):
+            v = _vec(goal[key], 3, f"{where}.{key}")
+            if not np.linalg.norm(v) > 1e-9:
+                raise ValueError(f"{where}.{key}: must not be the zero vector")
+            out[key] = v
+    else:
+        targets = goal["targets"]
+        if not isinstance(targets, dict) or not targets:
+            raise ValueError(f"{where}.targets: expected a non-empty dict joint name -> "
+                             f"position, got {show(targets)}")
+        out["targets"] = {}
+        for name, v in targets.items():
+            if not isinstance(name, str) or not name:
+                raise ValueError(f"{where}.targets: key {show(name)} is not a joint name")
+            if (isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, float, np.number))
+                    or not math.isfinite(float(v))):
+                raise ValueError(f"{where}.targets[{name!r}]: expected a finite number, "
+                                 f"got {show(v)}")
+            out["targets"][name] = float(v)
+    return out
 
 
 def _vec(v, n: int, what: str) -> np.ndarray:
-    a = np.asarray(v, float)
+    try:
+        a = np.asarray(v, float)
+    except (TypeError, ValueError):
+        from ._yaml import show
+        raise ValueError(f"{what}: expected {n} numbers, got {show(v)}") from None
     if a.shape != (n,):
         raise ValueError(f"{what}: expected {n} numbers, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{what}: expected finite numbers, got {a.tolist()}")
+    return a
+
+
+def _matrix(M, n: int, what: str) -> np.ndarray:
+    try:
+        a = np.asarray(M, float)
+    except (TypeError, ValueError):
+        from ._yaml import show
+        raise ValueError(f"{what}: expected a {n}x{n} matrix of numbers, got {show(M)}") from None
+    if a.shape != (n, n):
+        raise ValueError(f"{what}: expected a {n}x{n} matrix, got shape {a.shape}")
+    if not np.all(np.isfinite(a)):
+        raise ValueError(f"{what}: not finite")
+    return a
+
+
+def _rotation(R, what: str, tol: float = 1e-6) -> np.ndarray:
+    """R as a 3x3 rotation: orthonormal within `tol` and det +1 (not a reflection)."""
+    a = _matrix(R, 3, what)
+    err = float(np.abs(a.T @ a - np.eye(3)).max())
+    if err > tol:
+        raise ValueError(f"{what}: not a rotation matrix (R^T R differs from the identity by "
+                         f"{err:.3g}, more than {tol:g})")
+    if np.linalg.det(a) < 0:
+        raise ValueError(f"{what}: a reflection (determinant -1), not a rotation")
     return a
 
 
@@ -231,9 +330,49 @@ def load_acm(acm, what: str = "acm"):
     if isinstance(acm, (str, Path)):
         if not Path(acm).is_file():
             raise ValueError(f"{what}: allowed-collision matrix file {str(acm)!r} not found")
-        return _core.AllowedCollisionMatrix.load(str(acm))
+        loaded = _core.AllowedCollisionMatrix.load(str(acm))
+        for line, a, b, _ in _acm_file_pairs(acm):  # the loader drops these silently
+            if a == b:
+                raise ValueError(f"{acm}:{line}: pair [{a}, {b}] names body {a!r} twice (a "
+                                 f"body is never checked against itself)")
+        return loaded
     raise ValueError(f"{what}: expected an AllowedCollisionMatrix or a file path, "
                      f"got {type(acm).__name__}")
+
+
+def _acm_file_pairs(path) -> list[tuple[int, str, str, str]]:
+    """(line, body_a, body_b, reason) of each pair line of an ACM file (the C++ loader read it
+    already, so the lines are well formed)."""
+    out = []
+    text = Path(path).read_bytes().decode("utf-8", errors="replace")
+    for i, line in enumerate(text.splitlines(), 1):
+        s = line.split("#", 1)[0].strip()
+        if s.startswith("- [") and s.endswith("]"):
+            fields = [x.strip() for x in s[3:-1].split(",")]
+            if len(fields) == 3:
+                out.append((i, *fields))
+    return out
+
+
+def check_acm_bodies(acm, model, what: str, path=None) -> None:
+    """ValueError naming `what` (the file and line if `path`) and the body unless every body of
+    the matrix is a link of `model` (an 'object' entry may name a held object). An unknown
+    name (a typo, an obstacle) would be ignored by the collision checks."""
+    known = set(model.frames)
+    lines = {}
+    if path is not None:
+        for line, a, b, _ in _acm_file_pairs(path):
+            lines.setdefault(a, line)
+            lines.setdefault(b, line)
+    for a, b, reason in acm.entries():
+        if reason == "object":
+            continue
+        for body in (a, b):
+            if body not in known:
+                where = f"{path}:{lines[body]}" if body in lines else what
+                raise ValueError(f"{where}: {body!r} is not a link of the robot "
+                                 f"({Path(model.source).name}); an allowed-collision pair names "
+                                 f"two of its links")
 
 
 def default_acm(model, samples: int):
@@ -276,9 +415,14 @@ class Planner:
         from .grasping import GripperConfig
         # The force of the plans' Grasp command [N]: the bundled gripper configuration's.
         self.grasp_force = float(GripperConfig.default().controller["grasp_force"])
+        acm_path = str(acm) if isinstance(acm, (str, Path)) else None
         if acm is None:
-            acm = scene.acm
-        acm = default_acm(model, self.options.acm_samples) if acm is None else load_acm(acm)
+            acm, acm_path = scene.acm, scene.acm_path
+        if acm is None:
+            acm = default_acm(model, self.options.acm_samples)
+        else:
+            acm = load_acm(acm)
+            check_acm_bodies(acm, model, "Planner: acm", acm_path)
         self._core = _core.MotionPlanner(model, self.options, acm)
         # As used (a copy): unset (NaN) margins are the robot's config's, else the defaults.
         self.options = self._core.options
@@ -306,9 +450,12 @@ class Planner:
         """Plan one motion to `tasks` (goal dicts: position_goal, orientation_goal, axis_goal,
         joint_goal; lists are flattened), verified like pick and place unless
         options.verify is False. Unpacks as (MotionResult, Trajectory, StepTimings)."""
+        if isinstance(tasks, dict):
+            tasks = [tasks]
         goals = []
         for t in tasks:
             goals.extend(t if isinstance(t, list) else [t])
+        goals = [check_goal(g, f"Planner.plan: goal {i}") for i, g in enumerate(goals)]
         q0 = self.q if q0 is None else np.asarray(q0, float)
         result, traj, timings, t_plan, t_verify = self._core.plan(
             self.scene.world, goals, q0, pivot_vertical, lock_pivot, list(ignore))
@@ -506,7 +653,7 @@ def _events_from_json(raw, where: str) -> list:
         try:
             cmd = _core.parse_command(str(e["command"]))
             t, value, sample = float(e["t"]), float(e.get("value", 0.0)), int(e.get("sample", -1))
-        except (ValueError, TypeError) as exc:
+        except (ValueError, TypeError, OverflowError) as exc:
             raise ValueError(f"{w}: {exc}") from None
         if not (math.isfinite(t) and math.isfinite(value)):
             raise ValueError(f"{w}: t and value must be finite")
@@ -525,7 +672,11 @@ def plan_from_json(entry: dict, where: str = "<json>", knowledge: KnowledgeBase 
     if "object_entry" in entry:
         info = object_from_entry(rec.object, entry["object_entry"], f"{where}.object_entry")
     else:
-        info = (knowledge or KnowledgeBase.default())[rec.object]
+        try:
+            info = (knowledge or KnowledgeBase.default())[rec.object]
+        except KeyError as exc:
+            raise ValueError(f"{where}.object: {exc.args[0]} (and the plan has no "
+                             f"object_entry)") from None
     pivot = str(entry.get("pivot_joint", "pivot_joint"))
     if rec.success and pivot not in rec.joint_names:
         raise ValueError(f"{where}.pivot_joint: {pivot!r} is not a joint of the trajectory")

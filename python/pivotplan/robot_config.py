@@ -24,13 +24,16 @@ Every field but root and tip is optional. Errors name ``file.field``.
 from __future__ import annotations
 
 import math
+import os
 import typing
 from dataclasses import dataclass, field, fields as dc_fields, replace
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from ._core import MeshCollision, ModelOptions, RobotModel
-from ._yaml import Fields, SchemaError, load_yaml
+from ._yaml import Fields, SchemaError, load_yaml, show
 
 _MESH_MODES = {"hull": MeshCollision.Hull, "exact": MeshCollision.Exact,
                "decompose": MeshCollision.Decompose}
@@ -69,34 +72,8 @@ class RobotConfig:
                   base_dir: str | Path = ".") -> "RobotConfig":
         """Schema-check a mapping; relative paths resolve against base_dir."""
         f = Fields(data, Path(source).name if source != "<config>" else source)
-        base = Path(base_dir)
         cfg = RobotConfig(root=f.string("root"), tip=f.string("tip"), source=source)
-        if f.has("urdf"):
-            cfg.urdf = str((base / f.string("urdf")).resolve())
-        cfg.base_joints = _names(f, "base_joints")
-        cfg.finger_joints = _names(f, "finger_joints")
-        cfg.pivot_joint = f.string("pivot_joint", "pivot_joint")
-        cfg.pivot_axis = _unit_axis(f, "pivot_axis")
-        cfg.pivot_velocity_limit = f.number("pivot_velocity_limit", 1.0, positive=True)
-        cfg.max_gripper_opening = f.number("max_gripper_opening", 0.11, positive=True)
-        if f.has("gripper_opening"):
-            cfg.gripper_opening = f.number("gripper_opening", nonnegative=True)
-            if cfg.gripper_opening > cfg.max_gripper_opening:
-                raise SchemaError(f"{f.where}.gripper_opening: {cfg.gripper_opening} exceeds "
-                                  f"max_gripper_opening {cfg.max_gripper_opening}")
-        if f.has("margins"):
-            m = f.mapping("margins")
-            if m.has("security"):
-                cfg.security_margin = m.number("security", nonnegative=True)
-            if m.has("object"):
-                cfg.object_margin = m.number("object", nonnegative=True)
-            m.check_unknown()
-        if f.has("meshes"):
-            _read_meshes(f.mapping("meshes"), cfg)
-        if f.has("package_dirs"):
-            cfg.package_dirs = [str((base / d).resolve()) for d in _names(f, "package_dirs")]
-        if f.has("cache_dir"):
-            cfg.cache_dir = str((base / f.string("cache_dir")).resolve())
+        _apply_fields(f, cfg, Path(base_dir))
         f.check_unknown()
         return cfg
 
@@ -120,10 +97,49 @@ class RobotConfig:
         return o
 
 
+def _apply_fields(f: Fields, cfg: RobotConfig, base: Path) -> None:
+    """Set the fields of `cfg` that `f` has (file-field names and checks; root and tip are the
+    caller's), relative paths against `base`; then check gripper_opening against
+    max_gripper_opening. Used by the file (on a fresh RobotConfig) and by from_urdf's keyword
+    overrides (on the config they override)."""
+    if f.has("urdf"):
+        cfg.urdf = str((base / f.string("urdf")).resolve())
+    if f.has("base_joints"):
+        cfg.base_joints = _names(f, "base_joints")
+    if f.has("finger_joints"):
+        cfg.finger_joints = _names(f, "finger_joints")
+    if f.has("pivot_joint"):
+        cfg.pivot_joint = f.string("pivot_joint")
+    if f.has("pivot_axis"):
+        cfg.pivot_axis = _unit_axis(f, "pivot_axis")
+    if f.has("pivot_velocity_limit"):
+        cfg.pivot_velocity_limit = f.number("pivot_velocity_limit", positive=True)
+    if f.has("max_gripper_opening"):
+        cfg.max_gripper_opening = f.number("max_gripper_opening", positive=True)
+    if f.has("gripper_opening"):
+        cfg.gripper_opening = f.number("gripper_opening", nonnegative=True)
+    if cfg.gripper_opening is not None and cfg.gripper_opening > cfg.max_gripper_opening:
+        raise SchemaError(f"{f.where}.gripper_opening: {cfg.gripper_opening} exceeds "
+                          f"max_gripper_opening {cfg.max_gripper_opening}")
+    if f.has("margins"):
+        m = f.mapping("margins")
+        if m.has("security"):
+            cfg.security_margin = m.number("security", nonnegative=True)
+        if m.has("object"):
+            cfg.object_margin = m.number("object", nonnegative=True)
+        m.check_unknown()
+    if f.has("meshes"):
+        _read_meshes(f.mapping("meshes"), cfg)
+    if f.has("package_dirs"):
+        cfg.package_dirs = [str((base / d).resolve()) for d in _names(f, "package_dirs")]
+    if f.has("cache_dir"):
+        cfg.cache_dir = str((base / f.string("cache_dir")).resolve())
+
+
 def _names(f: Fields, key: str) -> list[str]:
     v = f.raw(key, [])
     if not isinstance(v, list) or not all(isinstance(x, str) and x for x in v):
-        raise SchemaError(f"{f.where}.{key}: expected a list of names, got {v!r}")
+        raise SchemaError(f"{f.where}.{key}: expected a list of names, got {show(v)}")
     return list(v)
 
 
@@ -131,20 +147,21 @@ def _unit_axis(f: Fields, key: str) -> tuple[float, float, float]:
     v = f.vector(key, 3, [1.0, 0.0, 0.0])
     n = math.sqrt(sum(x * x for x in v))
     if abs(n - 1.0) > 1e-6:
-        raise SchemaError(f"{f.where}.{key}: expected a unit axis, got {v!r} (norm {n:.6g})")
+        raise SchemaError(f"{f.where}.{key}: expected a unit axis, got {show(v)} (norm {n:.6g})")
     if abs(v[2] / n) > 1e-6:
         raise SchemaError(f"{f.where}.{key}: the closing axis must be perpendicular to the tool "
-                          f"frame's approach axis z, got {v!r}")
+                          f"frame's approach axis z, got {show(v)}")
     return (v[0] / n, v[1] / n, v[2] / n)
 
 
 def _read_meshes(m: Fields, cfg: RobotConfig) -> None:
     choices = tuple(_MESH_MODES)
-    cfg.mesh_default = m.string("default", "hull", choices=choices)
-    links = m.mapping("links", {})
-    for name in list(links.data):
-        cfg.mesh_links[str(name)] = links.string(name, choices=choices)
-    links.check_unknown()
+    if m.has("default"):
+        cfg.mesh_default = m.string("default", choices=choices)
+    if m.has("links"):
+        links = m.mapping("links")
+        cfg.mesh_links = {name: links.string(name, choices=choices) for name in links.names()}
+        links.check_unknown()
     m.check_unknown()
 
 
@@ -171,20 +188,11 @@ def from_urdf(path: typing.Any, root: str | None = None, tip: str | None = None,
     if unknown:
         raise TypeError(f"from_urdf: unknown keyword(s) {', '.join(unknown)}; "
                         f"known: {', '.join(sorted(_OVERRIDES))}")
-    if "meshes" in overrides:
-        overrides["mesh_default"] = _mode(overrides.pop("meshes"), "meshes")
-    if "link_meshes" in overrides:
-        lm = overrides.pop("link_meshes")
-        overrides["mesh_links"] = {k: _mode(v, f"link_meshes[{k!r}]") for k, v in lm.items()}
-    if "pivot_axis" in overrides:
-        overrides["pivot_axis"] = tuple(float(x) for x in overrides["pivot_axis"])
-    if "package_dirs" in overrides:
-        overrides["package_dirs"] = [str(Path(d).resolve()) for d in overrides["package_dirs"]]
     if root is not None:
         overrides["root"] = root
     if tip is not None:
         overrides["tip"] = tip
-    cfg = replace(cfg, **overrides)
+    cfg = _overridden(cfg, overrides)
     if not cfg.root or not cfg.tip:
         raise ValueError("from_urdf: give root and tip (arguments or the config's fields)")
     urdf = str(path) if path is not None else cfg.urdf
@@ -193,9 +201,53 @@ def from_urdf(path: typing.Any, root: str | None = None, tip: str | None = None,
     return RobotModel.from_urdf_options(urdf, cfg.root, cfg.tip, cfg.options())
 
 
-def _mode(v: Any, what: str) -> str:
-    if not isinstance(v, str) or v not in _MESH_MODES:
-        raise ValueError(f"from_urdf: {what} must be one of {', '.join(_MESH_MODES)}, got {v!r}")
+def _overridden(cfg: RobotConfig, overrides: dict) -> RobotConfig:
+    """A copy of `cfg` with from_urdf's keyword overrides, checked as the file's fields are
+    (errors name ``from_urdf.<keyword>``); relative paths resolve against the working
+    directory. security_margin, object_margin or gripper_opening None: the default."""
+    cfg = replace(cfg, base_joints=list(cfg.base_joints), finger_joints=list(cfg.finger_joints),
+                  mesh_links=dict(cfg.mesh_links), package_dirs=list(cfg.package_dirs))
+    ov = {k: _plain(v) for k, v in overrides.items()}
+    for key in ("security_margin", "object_margin", "gripper_opening"):
+        if key in ov and ov[key] is None:
+            setattr(cfg, key, None)
+            del ov[key]
+    for key in ("root", "tip"):
+        if key in ov:
+            v = ov.pop(key)
+            if not isinstance(v, str):
+                raise SchemaError(f"from_urdf.{key}: expected a link name, got {show(v)}")
+            setattr(cfg, key, v)
+    # the keywords that are not file fields of the same name
+    own = Fields({k: ov.pop(k) for k in ("security_margin", "object_margin", "meshes",
+                                         "link_meshes") if k in ov}, "from_urdf")
+    for key in ("security_margin", "object_margin"):
+        if own.has(key):
+            setattr(cfg, key, own.number(key, nonnegative=True))
+    if own.has("meshes"):
+        cfg.mesh_default = own.string("meshes", choices=tuple(_MESH_MODES))
+    if own.has("link_meshes"):
+        lm = own.mapping("link_meshes")
+        cfg.mesh_links = {n: lm.string(n, choices=tuple(_MESH_MODES)) for n in lm.names()}
+    f = Fields(ov, "from_urdf")
+    _apply_fields(f, cfg, Path.cwd())
+    f.check_unknown()
+    return cfg
+
+
+def _plain(v: Any) -> Any:
+    """A keyword value in the types a YAML file gives: lists for tuples and arrays, Python
+    numbers for numpy scalars, str for paths (recursively)."""
+    if isinstance(v, np.ndarray):
+        return v.tolist()
+    if isinstance(v, np.generic):
+        return v.item()
+    if isinstance(v, os.PathLike):
+        return os.fspath(v)
+    if isinstance(v, (list, tuple)):
+        return [_plain(x) for x in v]
+    if isinstance(v, dict):
+        return {k: _plain(x) for k, x in v.items()}
     return v
 
 

@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from ._data import data_path
-from ._yaml import Fields, SchemaError, load_yaml
+from ._yaml import Fields, SchemaError, load_yaml, show
 
 # Layer heights of the shelf gondola [m] (top faces), as in the paper's experiments.
 SHELF_LAYERS = (0.2, 0.6, 0.93, 1.31)
@@ -212,12 +212,13 @@ class Scene:
         assignments = {}
         if top.has("assignments"):
             asg = top.mapping("assignments")
-            for obj, pair in asg.data.items():
+            for obj in asg.names():
+                pair = asg.data[obj]
                 if (not isinstance(pair, list) or len(pair) != 2
                         or not all(isinstance(x, str) for x in pair) or pair[0] not in picks
                         or pair[1] not in places):
                     raise SchemaError(f"{asg.where}.{obj}: expected [pick_spot, place_spot] "
-                                      f"naming spots of this scene, got {pair!r}")
+                                      f"naming spots of this scene, got {show(pair)}")
                 assignments[str(obj)] = (pair[0], pair[1])
         start = tuple(DEFAULT_ARM_START)
         base = (0.0, 0.0, 0.0)
@@ -352,7 +353,7 @@ def _parse_spots(top: Fields, key: str, obstacles: dict) -> dict[str, Spot]:
     if not top.has(key):
         return out
     spots = top.mapping(key)
-    for name in spots.data:
+    for name in spots.names():
         f = spots.mapping(name)
         xy = tuple(f.vector("xy", 2))
         surface = f.string("surface")

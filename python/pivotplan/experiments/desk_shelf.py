@@ -29,10 +29,12 @@ def angle_label(a) -> str:
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
+    from .._args import nonempty
     p.add_argument("--height", type=float, default=0.72, help="desk height [m] (desk only)")
     p.add_argument("--objects", default=None,
                    help="comma-separated objects (default: E for desk, A,B,C,D for shelf)")
-    p.add_argument("--solver", default="", help="QP backend (daqp, proxqp, ipopt; default: daqp)")
+    p.add_argument("--solver", default=None, type=nonempty,
+                   help="QP backend (daqp, proxqp, ipopt; default: daqp)")
     p.add_argument("--out", default=None, help="output directory (default results/<name>)")
     p.add_argument("--no-baseline", action="store_true", help="skip the locked-pivot baseline")
     p.add_argument("--no-plots", action="store_true", help="skip the heat maps (PNG, SVG)")
@@ -155,7 +157,7 @@ def run(args: argparse.Namespace) -> int:
     objects = (args.objects.split(",") if args.objects
                else (["E"] if scene_name == "desk" else ["A", "B", "C", "D"]))
     plans = {} if getattr(args, "view", False) else None
-    result = run_grid(scene_name, args.height, objects, args.solver, not args.no_baseline,
+    result = run_grid(scene_name, args.height, objects, args.solver or "", not args.no_baseline,
                       plans=plans)
     tag = f"desk_{args.height:.2f}" if scene_name == "desk" else "shelf"
     out_dir = Path(args.out or f"results/{tag}")

@@ -19,7 +19,8 @@ HELP = "estimate mu (rubbing) and the CoG (orientations) in the simulator"
 def add_arguments(parser) -> None:
     parser.add_argument("--object", default="B")
     parser.add_argument("--out", default=None, help="output directory (default results/estimation)")
-    parser.add_argument("--seed", type=int, default=1)
+    from .._args import integer
+    parser.add_argument("--seed", type=integer(0), default=1)
 
 
 def estimate_mu(obj, cfg, seed=1, hold_force=None):

@@ -11,6 +11,7 @@ the pivoting window (the friction-limited residual; the viscous lag has decayed)
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 import numpy as np
@@ -25,15 +26,16 @@ PAPER_HOLD = {0.72: True, 0.756: True, 0.85: False}
 
 
 def add_arguments(parser) -> None:
+    from .._args import number
     parser.add_argument("--out", default=None, help="output directory (default results/sensitivity)")
     parser.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
-    parser.add_argument("--pivot-tolerance", type=float, default=0.3,
+    parser.add_argument("--pivot-tolerance", type=number(0.0, lo_open=True), default=0.3,
                         help="pivoting fails if the object ends farther from the vertical [rad]")
-    parser.add_argument("--viscous-translation", type=float, default=None,
+    parser.add_argument("--viscous-translation", type=number(0.0), default=None,
                         help="override the pads' translational viscosity [N s/m] (physics sweep)")
-    parser.add_argument("--static-ratio", type=float, default=None,
-                        help="override the static / kinetic friction ratio [-]")
-    parser.add_argument("--shear-modulus", type=float, default=None,
+    parser.add_argument("--static-ratio", type=number(1.0, 2.0), default=None,
+                        help="override the static / kinetic friction ratio [-], in [1, 2]")
+    parser.add_argument("--shear-modulus", type=number(0.0, 1e9), default=None,
                         help="override the pads' shear modulus [Pa] (0: rigid pads)")
 
 
@@ -82,6 +84,9 @@ def _mark(paper, ok):
 def run(args) -> int:
     from ..grasping import GripperConfig, plot_run
     from ..knowledge import KnowledgeBase
+    tol = args.pivot_tolerance
+    if not (tol > 0 and math.isfinite(tol)):
+        raise ValueError(f"--pivot-tolerance: must be > 0 and finite (got {tol})")
     kb, cfg = KnowledgeBase.default(), GripperConfig.default()
     out = Path(args.out or f"results/{NAME}")
     out.mkdir(parents=True, exist_ok=True)

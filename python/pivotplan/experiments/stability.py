@@ -27,19 +27,21 @@ MAX_RAMP = min(SPEEDS.values()) / 2  # longest --ramp that fits the fast motion 
 
 
 def add_arguments(parser) -> None:
+    from .._args import integer, number
     parser.add_argument("--object", default="E", help="knowledge-base object (default E, the paper's)")
     parser.add_argument("--out", default=None, help="output directory (default results/stability)")
-    parser.add_argument("--repetitions", type=int, default=3, help="repetitions per motion and speed")
+    parser.add_argument("--repetitions", type=integer(1), default=3,
+                        help="repetitions per motion and speed (>= 1)")
     parser.add_argument("--modality", choices=("pivoting", "switch"), default="pivoting")
     parser.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
-    parser.add_argument("--seed", type=int, default=1)
-    parser.add_argument("--shear-modulus", type=float, default=None,
+    parser.add_argument("--seed", type=integer(0), default=1)
+    parser.add_argument("--shear-modulus", type=number(0.0, 1e9), default=None,
                         help="override the pads' shear modulus [Pa] (0: rigid pads; physics sweep)")
-    parser.add_argument("--true-mu", type=float, default=None,
+    parser.add_argument("--true-mu", type=number(0.0, 10.0, lo_open=True), default=None,
                         help="the object's true friction coefficient [-] (default: the knowledge "
                              "base's, which the controller assumes); a higher one raises the "
                              "pads' torsional friction at the pivoting force (physics sweep)")
-    parser.add_argument("--ramp", type=float, default=None,
+    parser.add_argument("--ramp", type=number(0.0, MAX_RAMP, lo_open=True), default=None,
                         help="tool motions trapezoidal in velocity, accelerating for RAMP seconds "
                              f"at either end, 0 < RAMP <= {MAX_RAMP:g} (default: "
                              "minimum jerk; a velocity-step-like command, physics sweep)")
@@ -82,6 +84,8 @@ def _agree(speed, mean, mx):
 def run(args) -> int:
     from ..grasping import GripperConfig, plot_run
     from ..knowledge import KnowledgeBase
+    if not (isinstance(args.repetitions, int) and args.repetitions >= 1):
+        raise ValueError(f"--repetitions: must be an integer >= 1 (got {args.repetitions})")
     true_mu = getattr(args, "true_mu", None)
     if true_mu is not None and not (0 < true_mu <= 10):
         raise ValueError(f"--true-mu: must be in (0, 10] (got {true_mu})")

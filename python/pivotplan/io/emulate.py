@@ -9,17 +9,20 @@ from __future__ import annotations
 import argparse
 import time
 
+from .._args import integer, number
+
 HELP = "start the gripper and tactile sensor emulators (device specs printed)"
 
 
 def add_arguments(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--port", type=int, default=0, help="TCP port of the gripper (0: a free one)")
+    p.add_argument("--port", type=integer(0, 65535), default=0,
+                   help="TCP port of the gripper, 0-65535 (0: a free one)")
     p.add_argument("--serial", action="store_true", help="the gripper on a pty instead of TCP")
     p.add_argument("--framed", action="store_true",
                    help="the sensors speak the framed protocol (default: the raw one)")
-    p.add_argument("--duration", type=float, default=0.0,
-                   help="seconds to run (0: until Ctrl-C)")
-    p.add_argument("--rate", type=float, default=500.0,
+    p.add_argument("--duration", type=number(0.0), default=0.0,
+                   help="seconds to run, >= 0 and finite (0: until Ctrl-C)")
+    p.add_argument("--rate", type=number(0.0, lo_open=True), default=500.0,
                    help="the simulation's sensor rate: one plant step per 1/rate [s]")
 
 
@@ -78,8 +81,14 @@ class Emulation:
 
 
 def run(args: argparse.Namespace) -> int:
-    if not args.rate > 0:
-        raise ValueError(f"--rate must be > 0, got {args.rate}")
+    import math
+    if not (args.rate > 0 and math.isfinite(args.rate)):
+        raise ValueError(f"--rate must be > 0 and finite, got {args.rate}")
+    if not (args.duration >= 0 and math.isfinite(args.duration)):
+        raise ValueError(f"--duration must be >= 0 and finite (0: until Ctrl-C), "
+                         f"got {args.duration}")
+    if not (isinstance(args.port, int) and 0 <= args.port <= 65535):
+        raise ValueError(f"--port must be in 0-65535, got {args.port}")
     from .. import _core
     sensor = _core.TactileSensorParams()
     sensor.rate = args.rate

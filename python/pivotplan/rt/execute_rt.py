@@ -473,8 +473,10 @@ def add_arguments(p) -> None:
                         "field, else the bundled robot)")
     p.add_argument("--rt", default=None, help=f"the pivotplan-rt executable (default: "
                                               f"${ENV_EXECUTABLE}, PATH, the dev build)")
-    p.add_argument("--rate", type=float, default=500.0, help="the rt loop rate [Hz]")
-    p.add_argument("--fifo", type=int, default=0,
+    from .._args import integer, number
+    p.add_argument("--rate", type=number(0.0, lo_open=True), default=500.0,
+                   help="the rt loop rate [Hz]")
+    p.add_argument("--fifo", type=integer(0, 99), default=0,
                    help="SCHED_FIFO priority of the rt loop (0: SCHED_OTHER)")
     p.add_argument("--dynamic", action="store_true",
                    help="slipping avoidance with the dynamic (slip observer) part")

@@ -10,6 +10,7 @@ body B in the world W).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -108,39 +109,102 @@ def record_from_plan(plan) -> PlanRecord:
 
 
 def record_from_json(entry: dict, where: str = "<json>") -> PlanRecord:
-    """One entry of the trajectories JSON (write_trajectories) as a PlanRecord; a missing
-    field is a ValueError naming it."""
+    """One entry of the trajectories JSON (write_trajectories) as a PlanRecord. `where` names
+    the entry in errors (read_plans passes "<file>[<index>]"): a missing field, a value of the
+    wrong type or shape, a non-finite number or times that go backwards is a ValueError naming
+    the field."""
+    from .._yaml import show
+
     def need(d, key, w):
         if key not in d:
             raise ValueError(f"{w}: missing field {key!r}")
         return d[key]
 
-    tr = need(entry, "trajectory", where)
-    names = list(need(tr, "joint_names", f"{where}.trajectory"))
-    pts = need(tr, "points", f"{where}.trajectory")
+    def mapping(v, w):
+        if not isinstance(v, dict):
+            raise ValueError(f"{w}: expected an object, got {show(v)}")
+        return v
+
+    def text(d, key, w, default=None):
+        v = need(d, key, w) if default is None else d.get(key, default)
+        if not isinstance(v, str):
+            raise ValueError(f"{w}.{key}: expected a string, got {show(v)}")
+        return v
+
+    def listed(d, key, w, default=None):
+        v = need(d, key, w) if default is None else d.get(key, default)
+        if not isinstance(v, list):
+            raise ValueError(f"{w}.{key}: expected a list, got {show(v)}")
+        return v
+
+    mapping(entry, where)
+    obj = text(entry, "object", where)
+    success = need(entry, "success", where)
+    if not isinstance(success, bool):
+        raise ValueError(f"{where}.success: expected true or false, got {show(success)}")
+    tw = f"{where}.trajectory"
+    tr = mapping(need(entry, "trajectory", where), tw)
+    names = listed(tr, "joint_names", tw)
+    for i, name in enumerate(names):
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"{tw}.joint_names[{i}]: expected a joint name, got {show(name)}")
+        if name in names[:i]:
+            raise ValueError(f"{tw}.joint_names[{i}]: joint {name!r} is named twice")
+    pts = listed(tr, "points", tw)
     n = len(names)
-    t = np.array([_seconds(p.get("time_from_start", 0.0)) for p in pts], float)
-    q = np.array([p["positions"] for p in pts], float).reshape(len(pts), n)
-    qd = np.array([p.get("velocities") or [0.0] * n for p in pts], float).reshape(len(pts), n)
-    events = [(float(e["t"]), GP if e.get("command", e.get("mode")) in ("pivot", GP) else SA)
-              for e in entry.get("switch_events", [])]
+    t = np.empty(len(pts))
+    q = np.empty((len(pts), n))
+    qd = np.zeros((len(pts), n))
+    for i, p in enumerate(pts):
+        w = f"{tw}.points[{i}]"
+        mapping(p, w)
+        t[i] = _seconds(p.get("time_from_start", 0.0), f"{w}.time_from_start")
+        if t[i] < 0 or (i and t[i] < t[i - 1]):
+            why = ("negative" if t[i] < 0 else f"before the previous point's "
+                   f"{float(t[i - 1])!r} s (times must not decrease)")
+            raise ValueError(f"{w}.time_from_start: {float(t[i])!r} s is {why}")
+        q[i] = _numbers(need(p, "positions", w), n, f"{w}.positions")
+        if p.get("velocities"):
+            qd[i] = _numbers(p["velocities"], n, f"{w}.velocities")
+    if success and not len(pts):
+        raise ValueError(f"{tw}.points: a successful plan has at least one point")
+    events = []
+    for i, e in enumerate(listed(entry, "switch_events", where, [])):
+        w = f"{where}.switch_events[{i}]"
+        mapping(e, w)
+        mode = e.get("command", e.get("mode"))
+        if not isinstance(mode, str):
+            raise ValueError(f"{w}: expected a 'command' (or 'mode') string, got {show(mode)}")
+        events.append((_finite(need(e, "t", w), f"{w}.t"), GP if mode in ("pivot", GP) else SA))
     commands = None
     if "commands" in entry:
-        raw = entry["commands"]
-        if not isinstance(raw, list) or not all(isinstance(c, dict) and "t" in c and "command" in c
-                                                for c in raw):
-            raise ValueError(f"{where}.commands: expected a list of {{t, command, value}}")
-        commands = [{"t": float(c["t"]), "command": str(c["command"]),
-                     "value": float(c.get("value", 0.0))} for c in raw]
-    return PlanRecord(object=str(need(entry, "object", where)),
-                      success=bool(need(entry, "success", where)),
-                      status=str(entry.get("status", "")), reason=str(entry.get("reason", "")),
-                      pick=str(entry.get("pick", "")), place=str(entry.get("place", "")),
-                      start_angle=_num(entry.get("start_angle")),
-                      goal_angle=_num(entry.get("goal_angle")),
-                      joint_names=names, t=t, q=q, qd=qd,
-                      phases=[dict(p) for p in tr.get("phases", [])], switch_events=events,
-                      commands=commands)
+        commands = []
+        for i, c in enumerate(listed(entry, "commands", where)):
+            w = f"{where}.commands[{i}]"
+            mapping(c, w)
+            commands.append({"t": _finite(need(c, "t", w), f"{w}.t"),
+                             "command": text(c, "command", w),
+                             "value": _finite(c.get("value", 0.0), f"{w}.value")})
+    phases = []
+    for i, ph in enumerate(listed(tr, "phases", tw, [])):
+        w = f"{tw}.phases[{i}]"
+        mapping(ph, w)
+        text(ph, "name", w)
+        t0, t1 = _finite(need(ph, "t_start", w), f"{w}.t_start"), _finite(need(ph, "t_end", w),
+                                                                        f"{w}.t_end")
+        if t1 < t0:
+            raise ValueError(f"{w}.t_end: {t1!r} s is before t_start {t0!r} s")
+        if not isinstance(ph.get("holding", False), bool):
+            raise ValueError(f"{w}.holding: expected true or false, got {show(ph['holding'])}")
+        phases.append(dict(ph))
+    return PlanRecord(object=obj, success=success,
+                      status=text(entry, "status", where, ""),
+                      reason=text(entry, "reason", where, ""),
+                      pick=text(entry, "pick", where, ""), place=text(entry, "place", where, ""),
+                      start_angle=_num(entry.get("start_angle"), f"{where}.start_angle"),
+                      goal_angle=_num(entry.get("goal_angle"), f"{where}.goal_angle"),
+                      joint_names=list(names), t=t, q=q, qd=qd,
+                      phases=phases, switch_events=events, commands=commands)
 
 
 def as_record(plan) -> PlanRecord:
@@ -151,14 +215,36 @@ def as_record(plan) -> PlanRecord:
     return record_from_plan(plan)
 
 
-def _seconds(v) -> float:
+def _finite(v, where: str) -> float:
+    """A finite JSON number (not a bool), else a ValueError naming `where`."""
+    try:
+        x = float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else math.nan
+    except OverflowError:  # an int beyond the float range
+        x = math.nan
+    if not math.isfinite(x):
+        from .._yaml import show
+        raise ValueError(f"{where}: expected a finite number, got {show(v)}")
+    return x
+
+
+def _numbers(v, n: int, where: str) -> list[float]:
+    if not isinstance(v, list) or len(v) != n:
+        from .._yaml import show
+        raise ValueError(f"{where}: expected a list of {n} numbers (one per joint), "
+                         f"got {show(v)}")
+    return [_finite(x, f"{where}[{i}]") for i, x in enumerate(v)]
+
+
+def _seconds(v, where: str = "time_from_start") -> float:
     if isinstance(v, dict):  # ROS Duration {sec, nanosec}
-        return float(v.get("sec", 0)) + 1e-9 * float(v.get("nanosec", 0))
-    return float(v)
+        return _finite(v.get("sec", 0), f"{where}.sec") + 1e-9 * _finite(v.get("nanosec", 0),
+                                                                         f"{where}.nanosec")
+    return _finite(v, where)
 
 
-def _num(v) -> float:
-    return float("nan") if v is None else float(v)
+def _num(v, where: str = "value") -> float:
+    """A finite number, or nan for null (not given)."""
+    return float("nan") if v is None else _finite(v, where)
 
 
 # -- the replay: bodies, geometry and poses ----------------------------------------------------

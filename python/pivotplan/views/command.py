@@ -52,14 +52,22 @@ def load_robot(spec: str | None):
 def read_plans(path: Path) -> tuple[list[dict], dict]:
     """(plans, context): a list of plans, {"plans": [...], "scene": ..., "robot": ...} or one
     plan; context holds "scene" and "robot" from the top level or the first plan."""
+    from ._data import record_from_json
     try:
-        raw = json.loads(path.read_text())
+        raw = json.loads(path.read_bytes().decode("utf-8"))
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{path}: not a text file (byte {exc.start} is not UTF-8)") from None
     except json.JSONDecodeError as exc:
         raise ValueError(f"{path}: not JSON ({exc})") from None
+    except RecursionError:
+        raise ValueError(f"{path}: nested too deeply") from None
     top = raw if isinstance(raw, dict) and "plans" in raw else {}
-    plans = raw if isinstance(raw, list) else raw.get("plans", [raw])
-    if not plans or not all(isinstance(p, dict) for p in plans):
+    plans = raw if isinstance(raw, list) else raw.get("plans", [raw]) if isinstance(raw, dict) \
+        else None
+    if not plans or not isinstance(plans, list) or not all(isinstance(p, dict) for p in plans):
         raise ValueError(f"{path}: expected a list of plans (objects with 'trajectory')")
+    for i, p in enumerate(plans):  # every entry checked here, errors naming the file and plan
+        record_from_json(p, f"{path}[{i}]")
     context = {k: top.get(k) or plans[0].get(k) for k in ("scene", "robot")}
     return plans, context
 
