@@ -2,6 +2,7 @@
 with a message naming the file and field, a good one loads unchanged."""
 from __future__ import annotations
 
+import numpy as np
 import pytest
 import yaml
 
@@ -60,3 +61,53 @@ def test_the_bundled_scene_round_trips_unchanged(tmp_path):
     b = pp.Scene.load(path)
     assert [o.name for o in a.obstacles] == [o.name for o in b.obstacles]
     assert a.place_spots == b.place_spots and a.pick_spots == b.pick_spots
+
+
+# --- C++ core bounds (bad numbers that reached FCL, the Jacobian or the simulator) ----------
+
+_DONBOT_CONFIG = {"root": "map", "tip": "tool_frame",
+                  "base_joints": ["odom_x_joint", "odom_y_joint", "odom_z_joint"],
+                  "finger_joints": ["gripper_left_finger_joint", "gripper_right_finger_joint"],
+                  "max_gripper_opening": 0.11}
+
+
+def _donbot(tmp_path, old="", new="", after="", **overrides):
+    """The bundled robot's URDF with the first `old` after `after` replaced, loaded."""
+    text = data_path("urdf/donbot.urdf").read_text()
+    at = text.index(old, text.index(after) if after else 0)
+    path = tmp_path / "robot.urdf"
+    path.write_text(text[:at] + new + text[at + len(old):])
+    return pp.RobotModel.from_urdf(str(path), config={**_DONBOT_CONFIG, **overrides}), path
+
+
+def test_a_urdf_origin_at_1e308_m_is_refused_at_load_not_an_abort_in_planning(tmp_path):
+    # Loaded, then Planner() aborted the process in libccd's GJK (SIGABRT) from
+    # AllowedCollisionMatrix.allowObjectContacts.
+    with pytest.raises(ValueError, match=r"joint 'tool0_joint': <origin> xyz z must be finite "
+                                         r"and within \+-1000 m \(got 1e\+308\)") as e:
+        _donbot(tmp_path, 'xyz="0 0 0.0823"', 'xyz="0 0 1e308"')
+    assert "robot.urdf" in str(e.value)
+
+
+def test_an_obstacle_1e10_m_away_is_refused_naming_the_scene_file(tmp_path):
+    data = yaml.safe_load(data_path("scenes/desk_0.72.yaml").read_text())
+    data["objects"].append({"name": "far", "shape": {"type": "box", "size": [1, 1, 1]},
+                            "pose": {"xyz": [1e10, 0, 0]}})
+    path = tmp_path / "scene.yaml"
+    path.write_text(yaml.safe_dump(data))
+    with pytest.raises(ValueError, match=r"obstacle 'far': pose X_WS position x must be finite "
+                                         r"and within \+-1000 m") as e:
+        pp.Scene.load(path)
+    assert str(path) in str(e.value)
+
+
+def test_a_start_outside_the_joint_limits_is_refused():
+    robot = pp.RobotModel.default()
+    scene = pp.Scene.builtin("desk", height=0.72)
+    planner = pp.Planner(robot, scene)
+    scene.put(planner.knowledge["E"], "floor_3")
+    q0 = scene.default_q(robot)
+    q0[robot.joint_names.index("odom_x_joint")] = 1e10
+    with pytest.raises(ValueError, match=r"joint 'odom_x_joint' at 10000000000\.0+, outside its "
+                                         r"limits \[-20\.0+, 20\.0+\]"):
+        planner.plan_pick_and_place("E", q0=q0)

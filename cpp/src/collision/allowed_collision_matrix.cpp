@@ -130,7 +130,8 @@ Sphere boundingSphere(const Shape& shape, const std::string& what) {
     s.radius = shape.bounding_radius();
     return s;
   }
-  const auto pieces = collision_detail::loadMeshPieces(shape.mesh_path, shape.scale, what);
+  const auto pieces =
+      collision_detail::loadMeshPieces(shape.mesh_path, shape.scale, what, kMaxCoordinate);
   Eigen::Vector3d lo = pieces.front().vertices.front(), hi = lo;
   for (const auto& p : pieces)
     for (const auto& v : p.vertices) {

@@ -222,7 +222,7 @@ struct CollisionWorld::Impl {
           auto it = loaded.find(key);
           if (it != loaded.end()) return it->second;
         }
-        auto pieces = collision_detail::loadMeshPieces(s.mesh_path, s.scale, what);
+        auto pieces = collision_detail::loadMeshPieces(s.mesh_path, s.scale, what, kMaxCoordinate);
         std::vector<PieceGeometry> out;
         if (options.mesh_mode == MeshMode::Bvh) {
           collision_detail::MeshPiece all;
@@ -566,6 +566,7 @@ int CollisionWorld::addEnvironmentObject(const std::string& name, const Shape& s
   Impl& m = *impl_;
   const std::string what = "environment object '" + name + "'";
   if (!X_WS.matrix().allFinite()) throw InputError(what + ": pose has a non-finite entry");
+  validatePosition(X_WS.translation(), what, "pose position");
   if (m.findEnv(name, true) >= 0) throw InputError(what + ": the name is taken");
   const int nr = static_cast<int>(m.robot_geoms.size());
   const int old = m.findEnv(name, false);
@@ -604,6 +605,7 @@ void CollisionWorld::setEnvironmentPose(const std::string& name, const Eigen::Is
   if (e < 0) throw InputError("collision world: no environment object '" + name + "' to move");
   if (!X_WS.matrix().allFinite())
     throw InputError("environment object '" + name + "': pose has a non-finite entry");
+  validatePosition(X_WS.translation(), "environment object '" + name + "'", "pose position");
   m.setEnvPose(m.env_geoms[e], X_WS);
 }
 
@@ -617,7 +619,7 @@ void CollisionWorld::syncEnvironment(const std::vector<Obstacle>& obstacles) {
       e = -1;
     }
     if (e >= 0) {
-      if (m.env_geoms[e].X_WS.matrix() != o.X_WS.matrix()) m.setEnvPose(m.env_geoms[e], o.X_WS);
+      if (m.env_geoms[e].X_WS.matrix() != o.X_WS.matrix()) setEnvironmentPose(o.name, o.X_WS);
     } else {
       e = addEnvironmentObject(o.name, o.shape, o.X_WS) - static_cast<int>(m.robot_geoms.size());
       wanted.resize(m.env_geoms.size(), 0);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <tuple>
 
 #include <Eigen/Geometry>
@@ -83,7 +84,7 @@ void collect(const aiScene* scene, const aiNode* node, const Eigen::Matrix4d& X_
 }  // namespace
 
 std::vector<MeshPiece> loadMeshPieces(const std::string& path, const Eigen::Vector3d& scale,
-                                      const std::string& what) {
+                                      const std::string& what, double max_coordinate) {
   const std::string where = what + ": mesh file '" + path + "'";
   if (!std::ifstream(path).good()) throw InputError(where + " does not exist or is unreadable");
   Assimp::Importer importer;
@@ -97,6 +98,14 @@ std::vector<MeshPiece> loadMeshPieces(const std::string& path, const Eigen::Vect
   for (auto& p : pieces) {
     for (const auto& v : p.vertices)
       if (!v.allFinite()) throw InputError(where + " has a non-finite vertex");
+    for (const auto& v : p.vertices)
+      if (!(v.cwiseAbs().maxCoeff() <= max_coordinate)) {
+        std::ostringstream o;
+        o << where << " (scale " << scale.x() << " " << scale.y() << " " << scale.z()
+          << ") has a vertex beyond +-" << max_coordinate << " m of its frame: [" << v.transpose()
+          << "]";
+        throw InputError(o.str());
+      }
     weld(p);
     if (p.triangles.empty()) throw InputError(where + " has only degenerate triangles");
     p.convex = isClosedConvex(p);

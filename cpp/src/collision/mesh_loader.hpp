@@ -1,5 +1,6 @@
 // Mesh files -> triangle pieces (private to the collision area).
 #pragma once
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,9 +18,12 @@ struct MeshPiece {
 };
 
 /// Read an STL, OBJ or DAE file with assimp. Throws InputError naming `what` and the file if it
-/// is missing, unreadable, has no triangles or non-finite vertices.
-std::vector<MeshPiece> loadMeshPieces(const std::string& path, const Eigen::Vector3d& scale,
-                                      const std::string& what);
+/// is missing, unreadable, has no triangles or non-finite vertices, or a vertex (scaled) with a
+/// component beyond +-max_coordinate [m] (the collision world passes kMaxCoordinate; the mesh
+/// cache reads files unscaled, unbounded).
+std::vector<MeshPiece> loadMeshPieces(
+    const std::string& path, const Eigen::Vector3d& scale, const std::string& what,
+    double max_coordinate = std::numeric_limits<double>::infinity());
 
 /// True if the piece has triangles and every undirected edge is shared by exactly two of them.
 bool isClosed(const MeshPiece& piece);

@@ -38,6 +38,7 @@ void Obstacle::validate() const {
   shape.validate("obstacle '" + name + "'");
   if (!X_WS.matrix().allFinite())
     throw InputError("obstacle '" + name + "': pose X_WS has a non-finite entry");
+  validatePosition(X_WS.translation(), "obstacle '" + name + "'", "pose X_WS position");
   const Eigen::Matrix3d R = X_WS.linear();
   if (!(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-6) || R.determinant() < 0)
     throw InputError("obstacle '" + name +

@@ -1,6 +1,7 @@
 #include "pivotplan/model/shape.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "pivotplan/common/error.hpp"
 
@@ -62,11 +63,34 @@ double Shape::bounding_radius() const {
   return 0.0;
 }
 
+namespace {
+std::string num(double v) {  // 1e+308 rather than std::to_string's 309 digits
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+}  // namespace
+
+void validatePosition(const Eigen::Vector3d& p, const std::string& what, const char* field) {
+  for (int i = 0; i < 3; ++i)
+    if (!(std::abs(p[i]) <= kMaxCoordinate))
+      throw InputError(what + ": " + field + " " + "xyz"[i] + " must be finite and within +-" +
+                       num(kMaxCoordinate) + " m (got " + num(p[i]) + ")");
+}
+
 void Shape::validate(const std::string& what) const {
   auto positive = [&](double v, const char* field) {
     if (!(v > 0.0) || !std::isfinite(v))
       throw InputError(what + ": " + to_string(type) + " " + field +
                        " must be positive and finite (got " + std::to_string(v) + ")");
+    if (v > kMaxCoordinate)
+      throw InputError(what + ": " + to_string(type) + " " + field + " must be at most " +
+                       num(kMaxCoordinate) + " m (got " + num(v) + ")");
+  };
+  auto scaleOk = [&](double v, const char* field) {
+    if (!(v >= kMinMeshScale && v <= kMaxMeshScale))
+      throw InputError(what + ": mesh " + field + " must be positive and finite, in [" +
+                       num(kMinMeshScale) + ", " + num(kMaxMeshScale) + "] (got " + num(v) + ")");
   };
   switch (type) {
     case Type::Box:
@@ -82,9 +106,9 @@ void Shape::validate(const std::string& what) const {
     case Type::Sphere: positive(radius, "radius"); break;
     case Type::Mesh:
       if (mesh_path.empty()) throw InputError(what + ": mesh path is empty");
-      positive(scale.x(), "scale x");
-      positive(scale.y(), "scale y");
-      positive(scale.z(), "scale z");
+      scaleOk(scale.x(), "scale x");
+      scaleOk(scale.y(), "scale y");
+      scaleOk(scale.z(), "scale z");
       break;
   }
 }

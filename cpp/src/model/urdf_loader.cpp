@@ -72,11 +72,18 @@ std::string captured(F&& f) {
 
 std::string suffix(const std::string& log) { return log.empty() ? "" : ": " + log; }
 
+std::string num(double v) {  // 1e+308 rather than std::to_string's 309 digits
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
 Eigen::Isometry3d toIsometry(const urdf::Pose& p, const std::string& what) {
   const Eigen::Vector3d t(p.position.x, p.position.y, p.position.z);
   const Eigen::Vector4d r(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
   if (!t.allFinite() || !r.allFinite() || !(r.norm() > 0.0))
     throw InputError(what + ": <origin> is not finite (xyz or rpy)");
+  validatePosition(t, what, "<origin> xyz");  // FCL's GJK aborts on astronomic poses
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::Quaterniond(r[0], r[1], r[2], r[3]).normalized().toRotationMatrix();
   X.translation() = t;
@@ -204,6 +211,12 @@ JointInfo chainJoint(const urdf::Joint& j, const std::string& where, bool has_ra
     info.lower = j.limits->lower;
     info.upper = j.limits->upper;
     if (!(info.lower <= info.upper)) throw InputError(jwhere + ": limit lower > upper");
+    // A prismatic joint's position is a length that reaches the collision world (kinematics).
+    if (info.type == JointType::Prismatic &&
+        !(std::abs(info.lower) <= kMaxCoordinate && std::abs(info.upper) <= kMaxCoordinate))
+      throw InputError(jwhere + ": <limit> lower and upper of a prismatic joint must be within +-" +
+                       num(kMaxCoordinate) + " m (got [" + num(info.lower) + ", " +
+                       num(info.upper) + "])");
   }
   if (!j.limits || !(j.limits->velocity > 0.0) || !std::isfinite(j.limits->velocity))
     throw InputError(jwhere + ": <limit velocity> must be positive");
@@ -309,6 +322,37 @@ void UrdfBuilder::addGeometries(const urdf::Link& link, int body) {
     }
     model.link_geometries_.push_back(g);
   }
+  // Visual elements are not used here, but their numbers are checked as collision ones are
+  // (a viewer reads them): a finite origin within +-kMaxCoordinate, valid dimensions.
+  k = 0;
+  for (const auto& vis : link.visual_array) {
+    const std::string vwhere = where + ": link '" + link.name + "' <visual> " + std::to_string(k++);
+    if (!vis) throw InputError(vwhere + " could not be read");
+    toIsometry(vis->origin, vwhere);
+    if (!vis->geometry) continue;  // urdfdom requires a geometry; nothing to check
+    const urdf::Geometry& geo = *vis->geometry;
+    switch (geo.type) {
+      case urdf::Geometry::BOX: {
+        const auto& box = static_cast<const urdf::Box&>(geo);
+        Shape::box(box.dim.x, box.dim.y, box.dim.z).validate(vwhere);
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& c = static_cast<const urdf::Cylinder&>(geo);
+        Shape::cylinder(c.radius, c.length).validate(vwhere);
+        break;
+      }
+      case urdf::Geometry::SPHERE:
+        Shape::sphere(static_cast<const urdf::Sphere&>(geo).radius).validate(vwhere);
+        break;
+      case urdf::Geometry::MESH: {
+        const auto& mesh = static_cast<const urdf::Mesh&>(geo);
+        Shape::mesh(mesh.filename, Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z))
+            .validate(vwhere);
+        break;
+      }
+    }
+  }
 }
 
 Shape UrdfBuilder::collisionShape(const urdf::Collision& col, const std::string& link,
@@ -358,6 +402,7 @@ Shape UrdfBuilder::meshShape(const urdf::Mesh& mesh, const std::string& link,
   const std::string path = resolveMesh(mesh.filename, base_dir, options, gwhere);
   const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
   if (!scale.allFinite()) throw InputError(gwhere + ": mesh scale is not finite");
+  Shape::mesh(path, scale).validate(gwhere);  // the scale's bounds, before the hull is made
   MeshCollision mode = options.mesh_collision;
   const auto it = options.link_mesh_collision.find(link);
   if (it != options.link_mesh_collision.end()) mode = it->second;

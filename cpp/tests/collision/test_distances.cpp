@@ -4,6 +4,7 @@
 #include "../common/expect_input_error.hpp"
 
 #include "pivotplan/collision/collision_world.hpp"
+#include "pivotplan/collision/planning_scene.hpp"
 #include "pivotplan/common/error.hpp"
 #include "test_util.hpp"
 
@@ -254,4 +255,29 @@ TEST(Distances, BadInput) {
       [&] { w.world.addEnvironmentObject("nanpose", Shape::sphere(0.1), X); }, "nanpose");
   EXPECT_THROW(w.world.geometryName(99), InputError);
   EXPECT_THROW(w.world.geometryIndex("nope"), InputError);
+}
+
+TEST(Distances, AstronomicPosesAndSizesAreRefusedBeforeFcl) {
+  // An obstacle 1e10 m away (a scene file) or a 1e300 m box reached libccd's GJK, which
+  // aborts on such numbers (SIGABRT); both are refused where they enter, naming the object.
+  OneBody w("<box size=\"0.4 0.6 0.2\"/>");
+  pivotplan::test::expectInputError(
+      [&] { w.world.addEnvironmentObject("far", Shape::box(1, 1, 1), pose(Vector3d(1e10, 0, 0))); },
+      {"environment object 'far'", "pose position x", "within +-1000 m", "1e+10"});
+  pivotplan::test::expectInputError(
+      [&] { w.world.addEnvironmentObject("big", Shape::box(1, 1, 1e300), pose(Vector3d::Zero())); },
+      {"environment object 'big'", "size z must be at most 1000 m"});
+  w.world.addEnvironmentObject("near", Shape::sphere(0.1), pose(Vector3d(1000, 0, 0)));
+  pivotplan::test::expectInputError(
+      [&] { w.world.setEnvironmentPose("near", pose(Vector3d(0, -1e20, 0))); },
+      {"environment object 'near'", "pose position y"});
+  Obstacle o;
+  o.name = "far";
+  o.shape = Shape::box(1, 1, 1);
+  o.X_WS = pose(Vector3d(0, 0, 1e154));
+  pivotplan::test::expectInputError([&] { PlanningScene scene({o}); },
+                                    {"obstacle 'far'", "pose X_WS position z", "1e+154"});
+  pivotplan::test::expectInputError([&] { w.world.syncEnvironment({o}); }, {"'far'"});
+  o.X_WS = pose(Vector3d(0, 0, 999));
+  EXPECT_NO_THROW(PlanningScene scene({o}));
 }

@@ -188,3 +188,35 @@ TEST(Mesh, MissingOrMalformedFileNamesTheFile) {
       {"shelf_mesh", bad});
   std::remove(bad.c_str());
 }
+
+TEST(Mesh, AScaledMeshBeyondTheBoundsIsRefusedNamingTheFile) {
+  // A mesh's vertices reach the collision world scaled: a file in millimetres read as metres
+  // (a 600 m cube) scaled by 2 spans +-1200 m, beyond kMaxCoordinate (libccd's GJK aborts on
+  // astronomic coordinates); a scale beyond [1e-6, 1e3] is refused before the file is read.
+  const std::string path = tmp() + "mm_cube.obj";
+  {
+    std::ofstream f(path);
+    for (int i = 0; i < 8; ++i)
+      f << "v " << (i & 1 ? 600 : -600) << " " << (i & 2 ? 600 : -600) << " "
+        << (i & 4 ? 600 : -600) << "\n";
+    f << "f 1 3 2\nf 2 3 4\nf 5 6 7\nf 6 8 7\nf 1 2 5\nf 2 6 5\nf 3 7 4\nf 4 7 8\n"
+         "f 1 5 3\nf 3 5 7\nf 2 4 6\nf 4 8 6\n";
+  }
+  World w("<box size=\"0.4 0.6 0.2\"/>", CollisionWorldOptions::MeshMode::Auto);
+  pivotplan::test::expectInputError(
+      [&] {
+        w.world.addEnvironmentObject("wall", Shape::mesh(path, Vector3d(2, 1, 1)),
+                                     pose(Vector3d::Zero()));
+      },
+      {"'wall'", path, "(scale 2 1 1) has a vertex beyond +-1000 m"});
+  pivotplan::test::expectInputError(
+      [&] {
+        w.world.addEnvironmentObject("wall", Shape::mesh(path, Vector3d(1e300, 1, 1)),
+                                     pose(Vector3d::Zero()));
+      },
+      {"'wall'", "mesh scale x", "[1e-06, 1000]", "1e+300"});
+  // Scaled to millimetres it is a 1.2 m cube.
+  EXPECT_NO_THROW(w.world.addEnvironmentObject("crate", Shape::mesh(path, Vector3d::Constant(1e-3)),
+                                               pose(Vector3d(3, 0, 0))));
+  std::remove(path.c_str());
+}

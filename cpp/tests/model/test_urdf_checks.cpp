@@ -2,6 +2,8 @@
 // joints on the chain and links with two parents are errors naming what is wrong.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <tuple>
 #include <utility>
@@ -9,6 +11,7 @@
 
 #include "../common/expect_input_error.hpp"
 #include "pivotplan/model/robot_model.hpp"
+#include "test_util.hpp"
 
 using namespace pivotplan;
 using pivotplan::test::expectInputError;
@@ -176,4 +179,84 @@ TEST(UrdfChecks, KnownExtensionsStillLoad) {
   EXPECT_EQ(m.upperLimits()[0], 2.0);
   ASSERT_EQ(m.collisionGeometries().size(), 1u);
   EXPECT_EQ(m.collisionGeometries()[0].shape.size, Eigen::Vector3d(1, 2, 3));
+}
+
+namespace {
+
+// The default robot's URDF with the first `from` at or after `after` replaced by `to`.
+std::string donbotWith(const std::string& from, const std::string& to,
+                       const std::string& after = "") {
+  std::ifstream in(test::dataFile("urdf/donbot.urdf"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::size_t at = text.find(from, after.empty() ? 0 : text.find(after));
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+RobotModel loadDonbot(const std::string& text, const ModelOptions& o = DefaultRobot::options()) {
+  return RobotModel::fromUrdfString(text, DefaultRobot::kRoot, DefaultRobot::kTip, o, "donbot.urdf",
+                                    test::dataFile("urdf"));
+}
+
+}  // namespace
+
+TEST(UrdfChecks, AstronomicOriginsSizesAndLimitsAreErrorsNotAnFclAbort) {
+  // tool0's origin at 1e308 m loaded, and planning then aborted in libccd's GJK (SIGABRT).
+  const std::string tool0 = "<origin xyz=\"0 0 0.0823\" rpy=\"0 0 0\"/>";
+  expectInputError(
+      [&] { loadDonbot(donbotWith(tool0, "<origin xyz=\"0 0 1e308\" rpy=\"0 0 0\"/>")); },
+      {"donbot.urdf", "joint 'tool0_joint'", "<origin> xyz z", "within +-1000 m", "1e+308"});
+  expectInputError(
+      [&] { loadDonbot(donbotWith(tool0, "<origin xyz=\"-1e10 0 0\" rpy=\"0 0 0\"/>")); },
+      {"joint 'tool0_joint'", "<origin> xyz x", "-1e+10"});
+  const std::pair<std::string, std::vector<std::string>> cases[] = {
+      {"<collision><origin xyz='0 1e5 0'/><geometry><box size='1 1 1'/></geometry></collision>",
+       {"link 'arm' <collision> 0", "<origin> xyz y", "100000"}},
+      {"<visual><origin xyz='0 0 2e3'/><geometry><box size='1 1 1'/></geometry></visual>",
+       {"link 'arm' <visual> 0", "<origin> xyz z", "2000"}},
+      {"<collision><geometry><box size='1 1 1e300'/></geometry></collision>",
+       {"<collision> 0", "box size z must be at most 1000 m", "1e+300"}},
+      {"<collision><geometry><cylinder radius='2e3' length='1'/></geometry></collision>",
+       {"<collision> 0", "cylinder radius must be at most 1000 m"}},
+      {"<visual><geometry><sphere radius='1e300'/></geometry></visual>",
+       {"<visual> 0", "sphere radius must be at most 1000 m"}},
+      {"<visual><geometry><box size='0 1 1'/></geometry></visual>",
+       {"<visual> 0", "box size x must be positive"}},
+      {"<collision><geometry><mesh filename='" + test::dataFile("meshes/unit_cube.obj") +
+           "' scale='1e300 1e300 1e300'/></geometry></collision>",
+       {"<collision> 0", "mesh scale x", "[1e-06, 1000]", "1e+300"}},
+      {"<collision><geometry><mesh filename='" + test::dataFile("meshes/unit_cube.obj") +
+           "' scale='1 1e-300 1'/></geometry></collision>",
+       {"<collision> 0", "mesh scale y", "1e-300"}},
+      {"<visual><geometry><mesh filename='nowhere.stl' scale='1 1 1e9'/></geometry></visual>",
+       {"<visual> 0", "mesh scale z"}},
+  };
+  for (const auto& [body, needles] : cases) {
+    SCOPED_TRACE(body);
+    try {
+      RobotModel::fromUrdfString(armUrdf(kAxisLimit, body), "base", "arm");
+      ADD_FAILURE() << "loaded";
+    } catch (const InputError& e) {
+      const std::string what = e.what();
+      for (const auto& n : needles) EXPECT_NE(what.find(n), std::string::npos) << what;
+    }
+  }
+  // A prismatic chain joint's position is a length too (the kinematics place links with it).
+  std::string far = donbotWith("lower=\"-20\" upper=\"20\"", "lower=\"-1e308\" upper=\"20\"");
+  expectInputError([&] { loadDonbot(far); },
+                   {"joint 'odom_x_joint'", "prismatic joint must be within +-1000 m", "-1e+308"});
+  // At the bounds it loads: a 1000 m origin, a 1000 m box, a 1000 m prismatic range.
+  const std::string edge = armUrdf(
+      "<origin xyz='1000 -1000 0'/><axis xyz='0 0 1'/>"
+      "<limit lower='-1000' upper='1000' velocity='1' effort='1'/>",
+      "<collision><origin xyz='0 0 -1000'/><geometry><box size='1000 1 1'/></geometry>"
+      "</collision>");
+  std::string prismatic = edge;
+  prismatic.replace(prismatic.find("revolute"), 8, "prismatic");
+  const RobotModel m = RobotModel::fromUrdfString(prismatic, "base", "arm");
+  EXPECT_EQ(m.upperLimits()[0], 1000.0);
+  EXPECT_EQ(m.collisionGeometries().at(0).shape.size.x(), 1000.0);
 }

@@ -115,7 +115,8 @@ class CollisionWorld {
 
   // --- environment ---------------------------------------------------------------------------
   /// Add a static object with shape pose X_WS; returns its geometry index. Throws InputError
-  /// (naming `name`) on an invalid shape, a non-finite pose or an unreadable mesh.
+  /// (naming `name`) on an invalid shape, a non-finite pose, a position beyond +-kMaxCoordinate
+  /// (shape.hpp) or an unreadable mesh.
   int addEnvironmentObject(const std::string& name, const Shape& shape,
                            const Eigen::Isometry3d& X_WS);
   /// Remove all environment objects (robot geometry indices stay valid).
@@ -125,8 +126,8 @@ class CollisionWorld {
   /// indices, and the order of computeDistances' pairs, do not depend on the edit history.
   /// Throws InputError if no active object has that name.
   void removeEnvironmentObject(const std::string& name);
-  /// Move the environment object `name` to X_WS without a rebuild (InputError if absent or
-  /// the pose is not finite).
+  /// Move the environment object `name` to X_WS without a rebuild (InputError if absent, the
+  /// pose is not finite or its position beyond +-kMaxCoordinate).
   void setEnvironmentPose(const std::string& name, const Eigen::Isometry3d& X_WS);
   /// Make the active environment equal to `obstacles` (by name) with the fewest edits: moves,
   /// reactivations, additions, removals. Throws InputError on a bad obstacle.

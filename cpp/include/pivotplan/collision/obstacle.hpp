@@ -18,8 +18,8 @@ struct Obstacle {
   /// cylinder, capsule or sphere in any orientation; meshes: throws InputError, their extent
   /// needs the loaded mesh).
   double topZ() const;
-  /// Throws InputError naming the obstacle on an empty name, a bad shape or a non-finite or
-  /// non-rigid pose.
+  /// Throws InputError naming the obstacle on an empty name, a bad shape (Shape::validate), a
+  /// non-finite or non-rigid pose, or a position beyond +-kMaxCoordinate (shape.hpp).
   void validate() const;
 };
 

@@ -7,6 +7,20 @@
 
 namespace pivotplan {
 
+/// Bounds of every length a model, a scene or an object states [m]: a position component
+/// (joint, collision and visual origins, obstacle poses, an object's shape centre and CoG, a
+/// prismatic joint's limits) lies within [-kMaxCoordinate, kMaxCoordinate] and a dimension
+/// (box size, radius, length; a mesh's scaled vertices) within (0, kMaxCoordinate]. Larger
+/// values are no robot or room; FCL's distance queries (libccd's GJK) abort on them.
+inline constexpr double kMaxCoordinate = 1e3;
+/// A mesh's per-axis scale lies within [kMinMeshScale, kMaxMeshScale] [-].
+inline constexpr double kMinMeshScale = 1e-6;
+inline constexpr double kMaxMeshScale = 1e3;
+
+/// Throws InputError("<what>: <field> ...") unless every component of p is finite and within
+/// +-kMaxCoordinate [m].
+void validatePosition(const Eigen::Vector3d& p, const std::string& what, const char* field);
+
 /// A collision primitive or mesh, expressed in its own frame S.
 /// Box: centred at S, edges along S's axes. Cylinder and capsule: axis along z_S, centred at S.
 /// Mesh: vertices in S (scaled by `scale`).
@@ -29,7 +43,8 @@ struct Shape {
   /// Radius [m] of the smallest sphere about S's origin that contains the shape (mesh: 0 until
   /// the collision world has loaded it).
   double bounding_radius() const;
-  /// Throws InputError naming `what` if a dimension is non-finite or not positive.
+  /// Throws InputError naming `what` and the field if a dimension is non-finite, not positive
+  /// or above kMaxCoordinate, or a mesh scale is outside [kMinMeshScale, kMaxMeshScale].
   void validate(const std::string& what) const;
 };
 
