@@ -111,3 +111,11 @@ def test_a_start_outside_the_joint_limits_is_refused():
     with pytest.raises(ValueError, match=r"joint 'odom_x_joint' at 10000000000\.0+, outside its "
                                          r"limits \[-20\.0+, 20\.0+\]"):
         planner.plan_pick_and_place("E", q0=q0)
+
+
+def test_an_overflowing_joint_axis_is_refused_naming_the_joint(tmp_path):
+    # The norm of 1e300 1e300 1e300 overflowed: a zero axis, a zero Jacobian column.
+    with pytest.raises(ValueError, match=r"joint 'wrist_3_joint': <axis xyz> \[1e\+300 1e\+300 "
+                                         r"1e\+300\] is not a direction"):
+        _donbot(tmp_path, '<axis xyz="0 0 1"/>', '<axis xyz="1e300 1e300 1e300"/>',
+                after='name="wrist_3_joint"')

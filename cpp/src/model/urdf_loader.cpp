@@ -78,6 +78,10 @@ std::string num(double v) {  // 1e+308 rather than std::to_string's 309 digits
   return o.str();
 }
 
+// Bounds of the largest component of a joint <axis xyz>: a direction, normalized here; outside
+// them the numbers are a typo (and squaring them would overflow or underflow).
+constexpr double kMinAxisComponent = 1e-6, kMaxAxisComponent = 1e6;
+
 Eigen::Isometry3d toIsometry(const urdf::Pose& p, const std::string& what) {
   const Eigen::Vector3d t(p.position.x, p.position.y, p.position.z);
   const Eigen::Vector4d r(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
@@ -293,9 +297,16 @@ Body UrdfBuilder::makeBody(const urdf::Link& link, int parent) {
   b.joint_type = jointType(j);  // floating/planar off the chain: frozen (fixed)
   if (b.joint_type != JointType::Fixed) {
     const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
-    if (!(axis.norm() > 0.0) || !axis.allFinite())
-      throw InputError(jwhere + " has a zero or non-finite axis");
-    b.axis_J = axis.normalized();
+    // Scaled by its largest component before normalizing: the norm of 1e300 1e300 1e300
+    // overflows (normalized() then gives zero) and that of 1e-300 0 0 underflows.
+    const double largest = axis.cwiseAbs().maxCoeff();
+    if (!(largest >= kMinAxisComponent && largest <= kMaxAxisComponent))
+      throw InputError(jwhere + ": <axis xyz> [" + num(axis.x()) + " " + num(axis.y()) + " " +
+                       num(axis.z()) +
+                       "] is not a direction: zero, non-finite, or its largest component "
+                       "outside [" +
+                       num(kMinAxisComponent) + ", " + num(kMaxAxisComponent) + "] in magnitude");
+    b.axis_J = (axis / largest).normalized();
   }
   const auto it = dof_of_link.find(link.name);
   if (it != dof_of_link.end()) b.dof = it->second;

@@ -260,3 +260,32 @@ TEST(UrdfChecks, AstronomicOriginsSizesAndLimitsAreErrorsNotAnFclAbort) {
   EXPECT_EQ(m.upperLimits()[0], 1000.0);
   EXPECT_EQ(m.collisionGeometries().at(0).shape.size.x(), 1000.0);
 }
+
+TEST(UrdfChecks, AnAxisIsADirectionNormalizedWithoutOverflow) {
+  // 1e300 1e300 1e300 overflowed the norm: normalized() gave a zero axis, a zero Jacobian
+  // column. Now the axis is scaled by its largest component first, and outside [1e-6, 1e6]
+  // it is refused naming the joint and the field.
+  const std::string wrist3 = "<axis xyz=\"0 0 1\"/>";
+  for (const char* bad : {"1e300 1e300 1e300", "1e7 0 0", "1e-300 0 0", "0 0 0"}) {
+    SCOPED_TRACE(bad);
+    expectInputError(
+        [&] {
+          loadDonbot(donbotWith(wrist3, std::string("<axis xyz=\"") + bad + "\"/>",
+                                "name=\"wrist_3_joint\""));
+        },
+        {"donbot.urdf", "joint 'wrist_3_joint'", "<axis xyz>", "is not a direction"});
+  }
+  // Off the chain too (a finger).
+  expectInputError(
+      [&] { loadDonbot(donbotWith("<axis xyz=\"-1 0 0\"/>", "<axis xyz=\"1e300 1e300 0\"/>")); },
+      {"joint 'gripper_right_finger_joint'", "<axis xyz>"});
+  // Within the bounds any length is a direction: 1e6 1e6 1e6 and 1e-6 0 1e-6 normalize.
+  for (const char* ok : {"1e6 1e6 1e6", "-1e-6 0 1e-6"}) {
+    SCOPED_TRACE(ok);
+    const RobotModel m = loadDonbot(
+        donbotWith(wrist3, std::string("<axis xyz=\"") + ok + "\"/>", "name=\"wrist_3_joint\""));
+    const Eigen::Vector3d a = m.body(m.joints()[m.jointIndex("wrist_3_joint")].body).axis_J;
+    EXPECT_NEAR(a.norm(), 1.0, 1e-15);
+    EXPECT_NEAR(std::abs(a.x()), std::abs(a.z()), 1e-15);
+  }
+}
