@@ -119,3 +119,32 @@ def test_an_overflowing_joint_axis_is_refused_naming_the_joint(tmp_path):
                                          r"1e\+300\] is not a direction"):
         _donbot(tmp_path, '<axis xyz="0 0 1"/>', '<axis xyz="1e300 1e300 1e300"/>',
                 after='name="wrist_3_joint"')
+
+
+@pytest.mark.parametrize("old,new,overrides,needle", [
+    ('name="tool0_joint"', 'name="pivot_joint"', {},
+     r"ModelOptions.pivot_joint 'pivot_joint' is the name of a joint of the URDF"),
+    ("", "", {"pivot_joint": "wrist_3_joint"}, r"pivot_joint 'wrist_3_joint' is the name"),
+])
+def test_a_pivot_joint_named_like_a_urdf_joint_is_refused(tmp_path, old, new, overrides, needle):
+    # The trajectory named the joint twice and plans failed later.
+    with pytest.raises(ValueError, match=needle):
+        _donbot(tmp_path, old, new, **overrides)
+
+
+@pytest.mark.parametrize("old,new,after,overrides,needle", [
+    ('lower="0" upper="0.055"', 'lower="0.05" upper="0.0"', 'name="gripper_right_finger_joint"',
+     {}, r"finger joint 'gripper_right_finger_joint': limit lower 0.05 > upper 0"),
+    ('lower="0" upper="0.055"', 'lower="0" upper="0.01"', 'name="gripper_right_finger_joint"',
+     {}, r"\[0, 0.01\] m do not hold the finger positions \[0, 0.055\] m"),
+    ("", "", "", {"finger_joints": ["tool_frame_joint", "gripper_right_finger_joint"]},
+     r"finger joint 'tool_frame_joint' is fixed; finger joints must be prismatic"),
+    ("", "", "", {"finger_joints": ["gripper_left_finger_joint"] * 2},
+     r"finger_joints lists joint 'gripper_left_finger_joint' twice"),
+    ("", "", "", {"base_joints": ["odom_x_joint", "odom_x_joint", "odom_z_joint"]},
+     r"base_joints lists joint 'odom_x_joint' twice"),
+])
+def test_finger_and_base_joints_the_model_would_get_wrong_are_refused(tmp_path, old, new, after,
+                                                                      overrides, needle):
+    with pytest.raises(ValueError, match=needle):
+        _donbot(tmp_path, old, new, after, **overrides)

@@ -440,8 +440,42 @@ Shape UrdfBuilder::meshShape(const urdf::Mesh& mesh, const std::string& link,
   return Shape::mesh(info.path, scale);
 }
 
+namespace {
+
+const char* urdfTypeName(const urdf::Joint& j) {
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    case urdf::Joint::FIXED: return "fixed";
+    default: return "of unknown type";
+  }
+}
+
+}  // namespace
+
 // --- step 7: the options against the model ----------------------------------------------------
+namespace {
+
+// A list of joint names of the options must not name a joint twice.
+void requireDistinct(const std::vector<std::string>& names, const std::string& where,
+                     const char* option) {
+  std::unordered_set<std::string> seen;
+  for (const std::string& n : names)
+    if (!seen.insert(n).second)
+      throw InputError(where + ": ModelOptions." + option + " lists joint '" + n + "' twice");
+}
+
+}  // namespace
+
 void UrdfBuilder::checkOptions() {
+  if (!(options.max_gripper_opening > 0.0) || !std::isfinite(options.max_gripper_opening))
+    throw InputError("ModelOptions.max_gripper_opening must be positive and finite");
+  requireDistinct(options.finger_joints, where, "finger_joints");
+  requireDistinct(options.base_joints, where, "base_joints");
+  const double half = 0.5 * options.max_gripper_opening;
   for (const std::string& fj : options.finger_joints) {
     bool found = false;
     for (const Body& b : model.bodies_)
@@ -452,18 +486,41 @@ void UrdfBuilder::checkOptions() {
                            "' lies on the chain; fingers must branch off it");
       }
     if (!found) throw InputError(where + ": unknown finger joint '" + fj + "'");
+    // Each finger is frozen at half the opening, a length in [0, max_gripper_opening / 2]: the
+    // joint must be prismatic and its limits must hold that range.
+    const urdf::JointConstSharedPtr j = urdf.getJoint(fj);
+    const std::string fwhere = where + ": finger joint '" + fj + "'";
+    if (j->type != urdf::Joint::PRISMATIC)
+      throw InputError(fwhere + " is " + urdfTypeName(*j) +
+                       "; finger joints must be prismatic (each is set to half the gripper "
+                       "opening [m])");
+    if (!j->limits || facts.joints_without_range.count(fj))
+      throw InputError(fwhere + ": <limit> needs both lower and upper");
+    const double lo = j->limits->lower, hi = j->limits->upper;
+    if (!(lo <= hi)) throw InputError(fwhere + ": limit lower " + num(lo) + " > upper " + num(hi));
+    constexpr double kTol = 1e-9;  // [m]: "0.055" for half of "0.11"
+    if (!(lo <= kTol && hi >= half - kTol))
+      throw InputError(
+          fwhere + ": its limits [" + num(lo) + ", " + num(hi) +
+          "] m do not hold the finger positions [0, " + num(half) +
+          "] m (half of ModelOptions.max_gripper_opening = " + num(options.max_gripper_opening) +
+          " m; pivotplan sets each finger to half the opening)");
   }
   for (const std::string& bj : options.base_joints) {
     bool found = false;
     for (const JointInfo& j : model.joints_) found = found || j.name == bj;
     if (!found) throw InputError(where + ": base joint '" + bj + "' is not a joint of the chain");
   }
+  if (options.pivot_joint.empty())
+    throw InputError(where + ": ModelOptions.pivot_joint: empty name");
+  if (urdf.getJoint(options.pivot_joint))
+    throw InputError(where + ": ModelOptions.pivot_joint '" + options.pivot_joint +
+                     "' is the name of a joint of the URDF; the virtual pivot joint needs a "
+                     "name of its own (a trajectory names each joint once)");
   for (const auto& [link, mode] : options.link_mesh_collision)
     if (!urdf.getLink(link))
       throw InputError(where + ": ModelOptions.link_mesh_collision names unknown link '" + link +
                        "'");
-  if (!(options.max_gripper_opening > 0.0))
-    throw InputError("ModelOptions.max_gripper_opening must be positive");
   if (!(options.pivot_velocity_limit > 0.0) || !std::isfinite(options.pivot_velocity_limit))
     throw InputError("ModelOptions.pivot_velocity_limit must be positive and finite");
   closingFrame(options.pivot_axis_T);  // a closing axis perpendicular to the approach z_T

@@ -289,3 +289,66 @@ TEST(UrdfChecks, AnAxisIsADirectionNormalizedWithoutOverflow) {
     EXPECT_NEAR(std::abs(a.x()), std::abs(a.z()), 1e-15);
   }
 }
+
+TEST(UrdfChecks, ThePivotJointNeedsANameOfItsOwn) {
+  // A pivot joint named like a URDF joint was accepted: the trajectory named it twice.
+  ModelOptions o = DefaultRobot::options();
+  for (const char* name : {"wrist_3_joint", "tool_frame_joint", "gripper_left_finger_joint"}) {
+    SCOPED_TRACE(name);
+    o.pivot_joint = name;
+    expectInputError([&] { loadDonbot(donbotWith("", ""), o); },
+                     {"donbot.urdf", "ModelOptions.pivot_joint '" + std::string(name) + "'",
+                      "is the name of a joint of the URDF"});
+  }
+  // ... also when the URDF's joint takes the default name.
+  expectInputError([&] { loadDonbot(donbotWith("name=\"tool0_joint\"", "name=\"pivot_joint\"")); },
+                   {"ModelOptions.pivot_joint 'pivot_joint'"});
+  o.pivot_joint = "";
+  expectInputError([&] { loadDonbot(donbotWith("", ""), o); }, "ModelOptions.pivot_joint: empty");
+  o.pivot_joint = "grasp_pivot";
+  EXPECT_EQ(loadDonbot(donbotWith("", ""), o).options().pivot_joint, "grasp_pivot");
+}
+
+TEST(UrdfChecks, FingerJointsArePrismaticDistinctAndHoldHalfTheOpening) {
+  const std::string right_limit = "<limit lower=\"0\" upper=\"0.055\"";
+  const std::string right = "name=\"gripper_right_finger_joint\"";
+  // lower > upper loaded (a finger is not a chain joint, whose limits were checked).
+  expectInputError(
+      [&] { loadDonbot(donbotWith(right_limit, "<limit lower=\"0.05\" upper=\"0.0\"", right)); },
+      {"donbot.urdf", "finger joint 'gripper_right_finger_joint'", "lower 0.05 > upper 0"});
+  // upper 0.01 with an opening of 0.11 put the finger at 0.055 without a word.
+  expectInputError(
+      [&] { loadDonbot(donbotWith(right_limit, "<limit lower=\"0\" upper=\"0.01\"", right)); },
+      {"finger joint 'gripper_right_finger_joint'", "[0, 0.01] m do not hold", "[0, 0.055] m",
+       "max_gripper_opening = 0.11"});
+  expectInputError(
+      [&] { loadDonbot(donbotWith(right_limit, "<limit lower=\"0.01\" upper=\"0.055\"", right)); },
+      {"[0.01, 0.055] m do not hold"});
+  // A smaller maximum opening fits the small range.
+  ModelOptions small = DefaultRobot::options();
+  small.max_gripper_opening = small.gripper_opening = 0.02;
+  EXPECT_NO_THROW(
+      loadDonbot(donbotWith(right_limit, "<limit lower=\"0\" upper=\"0.01\"", right), small));
+  // A fixed or revolute joint as a finger.
+  ModelOptions o = DefaultRobot::options();
+  o.finger_joints = {"gripper_left_finger_joint", "tool_frame_joint"};
+  expectInputError([&] { loadDonbot(donbotWith("", ""), o); },
+                   {"finger joint 'tool_frame_joint' is fixed", "must be prismatic"});
+  expectInputError(
+      [&] {
+        loadDonbot(donbotWith("type=\"prismatic\"", "type=\"revolute\"",
+                              "name=\"gripper_left_finger_joint\""));
+      },
+      {"finger joint 'gripper_left_finger_joint' is revolute", "must be prismatic"});
+  // The same joint twice, as a finger or as a base joint.
+  o = DefaultRobot::options();
+  o.finger_joints = {"gripper_left_finger_joint", "gripper_left_finger_joint"};
+  expectInputError([&] { loadDonbot(donbotWith("", ""), o); },
+                   {"ModelOptions.finger_joints lists joint 'gripper_left_finger_joint' twice"});
+  o = DefaultRobot::options();
+  o.base_joints = {"odom_x_joint", "odom_x_joint", "odom_z_joint"};
+  expectInputError([&] { loadDonbot(donbotWith("", ""), o); },
+                   {"ModelOptions.base_joints lists joint 'odom_x_joint' twice"});
+  // The default robot loads as before.
+  EXPECT_EQ(loadDonbot(donbotWith("", "")).fingerBodies().size(), 2u);
+}

@@ -55,12 +55,15 @@ struct Body {
 /// base, the fingers, what the pivot joint is called). Generic code reads robot roles from
 /// here, never from joint names.
 struct ModelOptions {
-  /// The mobile base's joints on the chain (planar x, y, yaw; any names): they get the base's
-  /// regularization cost and acceleration limit in the planner. Empty: a fixed-base robot.
+  /// The mobile base's joints on the chain (planar x, y, yaw; any names), each named once:
+  /// they get the base's regularization cost and acceleration limit in the planner. Empty: a
+  /// fixed-base robot.
   std::vector<std::string> base_joints;
-  /// Name of the virtual pivot joint between the fingertips and a held object.
+  /// Name of the virtual pivot joint between the fingertips and a held object: non-empty and
+  /// no joint name of the URDF.
   std::string pivot_joint = "pivot_joint";
-  /// Prismatic finger joints off the chain; each is frozen at half the gripper opening.
+  /// Prismatic finger joints off the chain, each named once; each is frozen at half the
+  /// gripper opening, so its URDF limits must hold [0, max_gripper_opening / 2].
   std::vector<std::string> finger_joints;
   double gripper_opening = 0.0;       ///< Distance between the finger pads [m].
   double max_gripper_opening = 0.11;  ///< [m]
