@@ -148,3 +148,12 @@ def test_finger_and_base_joints_the_model_would_get_wrong_are_refused(tmp_path, 
                                                                       overrides, needle):
     with pytest.raises(ValueError, match=needle):
         _donbot(tmp_path, old, new, after, **overrides)
+
+
+def test_a_mimic_joint_on_the_chain_is_refused(tmp_path):
+    # <mimic> was ignored: wrist_3 became an independent dof.
+    with pytest.raises(ValueError, match=r"joint 'wrist_3_joint' <mimic joint='wrist_2_joint'>: "
+                                         r"mimic joints are not supported"):
+        _donbot(tmp_path, "</joint>",
+                '<mimic joint="wrist_2_joint" multiplier="2" offset="0.1"/></joint>',
+                'name="wrist_3_joint"')

@@ -249,6 +249,7 @@ struct UrdfBuilder {
   Shape meshShape(const urdf::Mesh& mesh, const std::string& link, const std::string& gwhere,
                   std::shared_ptr<MeshReport>* report);
   void checkOptions();
+  void checkMimics();
 };
 
 void UrdfBuilder::addChainJoints(const KDL::Chain& chain) {
@@ -517,6 +518,7 @@ void UrdfBuilder::checkOptions() {
     throw InputError(where + ": ModelOptions.pivot_joint '" + options.pivot_joint +
                      "' is the name of a joint of the URDF; the virtual pivot joint needs a "
                      "name of its own (a trajectory names each joint once)");
+  checkMimics();
   for (const auto& [link, mode] : options.link_mesh_collision)
     if (!urdf.getLink(link))
       throw InputError(where + ": ModelOptions.link_mesh_collision names unknown link '" + link +
@@ -527,6 +529,46 @@ void UrdfBuilder::checkOptions() {
   for (double m : {options.security_margin, options.object_margin})
     if (!std::isnan(m) && !(m >= 0.0 && std::isfinite(m)))
       throw InputError("ModelOptions margins must be >= 0 and finite, or NaN (unset)");
+}
+
+// <mimic> is not modelled: every chain joint is an independent dof, every other joint frozen
+// (fingers at half the opening, the rest at 0). A mimic joint is accepted only where the
+// freezing gives what the mimic says: both it and the joint it follows are finger joints with
+// multiplier 1 and offset 0, or both are frozen at 0 and the offset is 0.
+void UrdfBuilder::checkMimics() {
+  enum class Role { Dof, Finger, Zero };
+  auto role = [&](const std::string& joint) {
+    for (const JointInfo& j : model.joints_)
+      if (j.name == joint) return Role::Dof;
+    for (const std::string& fj : options.finger_joints)
+      if (fj == joint) return Role::Finger;
+    return Role::Zero;  // fixed, off the chain, or outside the model (below no root)
+  };
+  for (const Body& b : model.bodies_) {
+    if (b.joint_name.empty()) continue;
+    const urdf::JointConstSharedPtr j = urdf.getJoint(b.joint_name);
+    if (!j || !j->mimic) continue;
+    const urdf::JointMimic& m = *j->mimic;
+    const std::string jwhere =
+        where + ": joint '" + j->name + "' <mimic joint='" + m.joint_name + "'>";
+    if (!urdf.getJoint(m.joint_name)) throw InputError(jwhere + ": no such joint");
+    const Role self = role(j->name), master = role(m.joint_name);
+    if (self == Role::Dof)
+      throw InputError(jwhere +
+                       ": mimic joints are not supported on the planned chain (it would be "
+                       "planned as an independent joint)");
+    if (master == Role::Dof)
+      throw InputError(jwhere + ": mimic joints are not supported: it follows the chain joint '" +
+                       m.joint_name + "', which is planned, while it would stay frozen");
+    const bool same =
+        self == master && m.offset == 0.0 && (self == Role::Zero || m.multiplier == 1.0);
+    if (!same)
+      throw InputError(jwhere + " (multiplier " + num(m.multiplier) + ", offset " + num(m.offset) +
+                       "): mimic joints are not supported (pivotplan freezes finger joints at "
+                       "half the opening and other joints off the chain at 0; only a finger "
+                       "following a finger with multiplier 1 and offset 0, or a frozen joint "
+                       "following a frozen one with offset 0, agrees with that)");
+  }
 }
 
 RobotModel RobotModel::fromUrdfFile(const std::string& path, const std::string& root,

@@ -352,3 +352,38 @@ TEST(UrdfChecks, FingerJointsArePrismaticDistinctAndHoldHalfTheOpening) {
   // The default robot loads as before.
   EXPECT_EQ(loadDonbot(donbotWith("", "")).fingerBodies().size(), 2u);
 }
+
+TEST(UrdfChecks, MimicJointsTheModelWouldIgnoreAreRefused) {
+  // <mimic> was ignored: a chain joint that mimics another became an independent dof.
+  const auto mimic = [&](const std::string& after, const std::string& attrs) {
+    return donbotWith("</joint>", "<mimic " + attrs + "/></joint>", after);
+  };
+  expectInputError(
+      [&] {
+        loadDonbot(mimic("name=\"wrist_3_joint\"", "joint=\"wrist_2_joint\" multiplier=\"2\""));
+      },
+      {"donbot.urdf", "joint 'wrist_3_joint' <mimic joint='wrist_2_joint'>",
+       "mimic joints are not supported on the planned chain"});
+  // A finger following the other finger at -3 times its travel (frozen at half the opening).
+  expectInputError(
+      [&] {
+        loadDonbot(mimic("name=\"gripper_right_finger_joint\"",
+                         "joint=\"gripper_left_finger_joint\" multiplier=\"-3\""));
+      },
+      {"joint 'gripper_right_finger_joint' <mimic joint='gripper_left_finger_joint'>",
+       "multiplier -3", "mimic joints are not supported"});
+  // A finger following a chain joint; a finger following a fixed joint.
+  expectInputError(
+      [&] { loadDonbot(mimic("name=\"gripper_right_finger_joint\"", "joint=\"wrist_3_joint\"")); },
+      {"follows the chain joint 'wrist_3_joint'"});
+  expectInputError(
+      [&] { loadDonbot(mimic("name=\"gripper_right_finger_joint\"", "joint=\"tool0_joint\"")); },
+      {"mimic joints are not supported"});
+  expectInputError(
+      [&] { loadDonbot(mimic("name=\"gripper_right_finger_joint\"", "joint=\"no_such_joint\"")); },
+      {"<mimic joint='no_such_joint'>: no such joint"});
+  // What the freezing does anyway passes: the right finger following the left one 1:1.
+  const RobotModel m = loadDonbot(mimic("name=\"gripper_right_finger_joint\"",
+                                        "joint=\"gripper_left_finger_joint\" multiplier=\"1\""));
+  EXPECT_EQ(m.dof(), 9);
+}

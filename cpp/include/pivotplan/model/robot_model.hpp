@@ -120,6 +120,19 @@ class RobotModel {
   /// their convex hull unless options say otherwise (see ModelOptions, meshReport). Checked
   /// before KDL sees the tree: its size and depth, links with two parents, floating or
   /// planar joints on the chain, every collision element (none is dropped).
+  /// Bounds (shape.hpp): every joint, collision and visual <origin xyz> component and every
+  /// prismatic chain joint's limits within +-kMaxCoordinate = 1e3 m; box sizes, radii and
+  /// lengths in (0, 1e3] m; mesh scales in [1e-6, 1e3] (a mesh's scaled vertices are bounded
+  /// like origins when the collision world loads it); a joint <axis xyz> is a direction whose
+  /// largest component lies in [1e-6, 1e6] in magnitude (it is normalized).
+  /// Not supported: <mimic> (every chain joint is an independent dof and every other joint is
+  /// frozen), so a mimic joint on the chain, one following a chain joint, and any other mimic
+  /// the freezing disagrees with are errors ("mimic joints are not supported"); a finger
+  /// following a finger with multiplier 1 and offset 0, or a frozen joint following a frozen
+  /// one with offset 0, passes.
+  /// The options are checked against the model: finger joints (ModelOptions::finger_joints)
+  /// prismatic, off the chain, with limits holding [0, max_gripper_opening / 2]; base joints on
+  /// the chain; no joint named twice in either list; the pivot joint's name not a URDF joint's.
   /// Parse a URDF file. Throws InputError naming the file, or the link, on any problem.
   static RobotModel fromUrdfFile(const std::string& path, const std::string& root,
                                  const std::string& tip, const ModelOptions& options = {});
