@@ -157,3 +157,13 @@ def test_a_mimic_joint_on_the_chain_is_refused(tmp_path):
         _donbot(tmp_path, "</joint>",
                 '<mimic joint="wrist_2_joint" multiplier="2" offset="0.1"/></joint>',
                 'name="wrist_3_joint"')
+
+
+def test_the_simulator_refuses_a_grasp_force_outside_the_controllers_range():
+    from pivotplan.grasping import GripperConfig, scripted_motion
+    cfg, obj = GripperConfig.default(), pp.KnowledgeBase.default()["E"]
+    sim, ctrl = cfg.make_sim(obj), cfg.make_controller(obj)
+    # 500 N against max_force 80 N: the controller stayed open and the object "dropped".
+    with pytest.raises(ValueError, match=r"events\[0\] \(grasp\)\.value: must be in the "
+                                         r"controller's \[min_force, max_force\]"):
+        sim.run(ctrl, scripted_motion([1, 0, 0]), [(0.0, "grasp", 500.0)], 1.0)

@@ -392,10 +392,25 @@ GraspSimLog GraspSim::runLoop(SlipController& ctrl, const ToolMotion& motion,
                               const PlannedPivotAngle* planned) {
   if (!(duration > 0) || !std::isfinite(duration))
     throw InputError("GraspSim.run: duration must be > 0, got " + std::to_string(duration));
-  std::vector<GraspCommandEvent> events = events_in;
-  std::stable_sort(
-      events.begin(), events.end(),
-      [](const GraspCommandEvent& x, const GraspCommandEvent& y) { return x.t < y.t; });
+  // A command the controller would refuse for its value (a grasp force outside [min_force,
+  // max_force] leaves it open, force 0: the object falls) is bad input, not a simulated drop.
+  const SlipControllerParams& cp = ctrl.params();
+  for (std::size_t i = 0; i < events_in.size(); ++i) {
+    const GraspCommandEvent& e = events_in[i];
+    const std::string name =
+        "GraspSim.run: events[" + std::to_string(i) + "] (" + toString(e.command) + ")";
+    if (!std::isfinite(e.t)) throw InputError(name + ".t: not finite");
+    if ((e.command == GraspCommand::Grasp || e.command == GraspCommand::Hold) &&
+        !(e.value >= cp.min_force && e.value <= cp.max_force))
+      throw InputError(name + ".value: must be in the controller's [min_force, max_force] = [" +
+                       std::to_string(cp.min_force) + ", " + std::to_string(cp.max_force) +
+                       "] N, got " + std::to_string(e.value));
+  }
+  std::vector<std::pair<GraspCommandEvent, std::size_t>> events;  // with the index given
+  events.reserve(events_in.size());
+  for (std::size_t i = 0; i < events_in.size(); ++i) events.emplace_back(events_in[i], i);
+  std::stable_sort(events.begin(), events.end(),
+                   [](const auto& x, const auto& y) { return x.first.t < y.first.t; });
   reset(motion, init);
   TactileSensorModel sensor(sp_);
   const int n_ticks = static_cast<int>(std::ceil(duration * sp_.rate));
@@ -409,9 +424,15 @@ GraspSimLog GraspSim::runLoop(SlipController& ctrl, const ToolMotion& motion,
     Wrench tw0, tw1;
     fingerWrenches(&tw0, &tw1);
     const Wrench mw0 = sensor.measure(tw0), mw1 = sensor.measure(tw1);
-    while (ev < events.size() && events[ev].t <= st_.t + 1e-12) {
-      ctrl.apply(events[ev].command, events[ev].value);
-      plan_mode = events[ev].command;
+    while (ev < events.size() && events[ev].first.t <= st_.t + 1e-12) {
+      const GraspCommandEvent& e = events[ev].first;
+      const GraspMode before = ctrl.mode();
+      if (!ctrl.apply(e.command, e.value))
+        throw InputError("GraspSim.run: events[" + std::to_string(events[ev].second) + "] (" +
+                         toString(e.command) + " at t = " + std::to_string(e.t) +
+                         " s): the controller refused it in mode '" + toString(before) +
+                         "' (the schedule does not fit its modes; see SlipController)");
+      plan_mode = e.command;
       ++ev;
     }
     if (corr) {

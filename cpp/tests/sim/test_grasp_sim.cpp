@@ -417,3 +417,42 @@ TEST(GraspSim, ElasticPadsRingAtTheLinearModesOfPadStiffnessAndGravity) {
   EXPECT_NEAR(T, T0, 0.02 * T0);
   EXPECT_LT(L.slip.back(), 1e-3);  // it stuck: only the pads' elastic shear
 }
+
+TEST(GraspSim, ACommandTheControllerRefusesIsAnErrorNotADrop) {
+  // A grasp force of 500 N (the controller's max_force is 80 N) was refused by the controller
+  // without a word: it stayed open at force 0 and the run reported a dropped object.
+  ObjectModel o = ObjectModel::stockBox();
+  GraspSim sim(GraspSimParams{}, o, GripperModelParams{}, quietSensor());
+  SlipController ctrl(ctrlParams(0.5, o));
+  const ToolMotion still = ToolMotion::stationary(topGrasp());
+  pivotplan::test::expectInputError(
+      [&] {
+        sim.run(ctrl, still,
+                {{0.0, GraspCommand::Open, 0, -1}, {0.1, GraspCommand::Grasp, 500.0, -1}}, 1.0);
+      },
+      {"GraspSim.run: events[1] (grasp).value", "controller's [min_force, max_force]",
+       "[1.000000, 80.000000] N", "500"});
+  pivotplan::test::expectInputError(
+      [&] {
+        sim.run(ctrl, still, {{0.0, GraspCommand::Hold, 0.5, -1}}, 1.0);
+      },
+      {"events[0] (hold).value", "got 0.5"});
+  pivotplan::test::expectInputError(
+      [&] {
+        sim.run(ctrl, still, {{std::nan(""), GraspCommand::Release, 0, -1}}, 1.0);
+      },
+      {"events[0] (release).t: not finite"});
+  // Refused for the mode at its tick: pivoting with the fingers open.
+  pivotplan::test::expectInputError(
+      [&] {
+        sim.run(ctrl, still,
+                {{0.2, GraspCommand::Grasp, 10, -1}, {0.1, GraspCommand::Pivot, 0, -1}}, 1.0);
+      },
+      {"events[1] (pivot at t = 0.1", "refused it in mode 'open'"});
+  // In range and in order it runs and holds.
+  const GraspSimLog L =
+      sim.run(ctrl, still,
+              {{0.0, GraspCommand::Grasp, 10.0, -1}, {0.5, GraspCommand::SlipAvoidance, 0, -1}},
+              1.0, {0.0, 10.0, 0.0});
+  EXPECT_FALSE(L.dropped);
+}

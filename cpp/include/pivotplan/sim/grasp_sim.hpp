@@ -137,6 +137,10 @@ class GraspSim {
 
   /// Run for `duration` [s] from the motion's start time, closing the loop around `controller`
   /// at the sensor rate; events are applied at the first controller tick at or after their time.
+  /// Throws InputError (no log) for: a duration not > 0 and finite; an event
+  /// with a non-finite time, or a Grasp / Hold value outside the controller's [min_force,
+  /// max_force] (checked before the run); an event the controller refuses in its mode at that
+  /// tick (SlipController::apply false).
   GraspSimLog run(SlipController& controller, const ToolMotion& motion,
                   const std::vector<GraspCommandEvent>& events, double duration,
                   const GraspSimInit& init = {});
