@@ -167,3 +167,15 @@ def test_the_simulator_refuses_a_grasp_force_outside_the_controllers_range():
     with pytest.raises(ValueError, match=r"events\[0\] \(grasp\)\.value: must be in the "
                                          r"controller's \[min_force, max_force\]"):
         sim.run(ctrl, scripted_motion([1, 0, 0]), [(0.0, "grasp", 500.0)], 1.0)
+
+
+def test_the_simulator_refuses_a_sensor_rate_outside_1_to_10000_hz():
+    # 1e9 Hz overflowed an int (a vector reserve error); 1e-6 Hz ran a nonsense 23 s sim.
+    from pivotplan.grasping import GripperConfig
+    cfg, obj = GripperConfig.default(), pp.KnowledgeBase.default()["E"]
+    sp, o, g, s = cfg.sim_parts(obj)
+    for rate in (1e9, 1e-6):
+        s.rate = rate
+        with pytest.raises(ValueError, match=r"TactileSensorParams.rate: must be in "
+                                             r"\[1, 10000\] Hz"):
+            pp._core.GraspSim(sp, o, g, s)

@@ -392,6 +392,10 @@ GraspSimLog GraspSim::runLoop(SlipController& ctrl, const ToolMotion& motion,
                               const PlannedPivotAngle* planned) {
   if (!(duration > 0) || !std::isfinite(duration))
     throw InputError("GraspSim.run: duration must be > 0, got " + std::to_string(duration));
+  if (!(duration * sp_.rate <= kMaxRunTicks))
+    throw InputError("GraspSim.run: duration " + std::to_string(duration) +
+                     " s at the sensor rate " + std::to_string(sp_.rate) + " Hz is more than " +
+                     std::to_string(static_cast<long>(kMaxRunTicks)) + " ticks");
   // A command the controller would refuse for its value (a grasp force outside [min_force,
   // max_force] leaves it open, force 0: the object falls) is bad input, not a simulated drop.
   const SlipControllerParams& cp = ctrl.params();

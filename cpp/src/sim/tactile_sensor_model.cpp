@@ -13,7 +13,11 @@ void validateSensor(const TactileSensorParams& p) {
       throw InputError(std::string("TactileSensorParams.") + f + ": out of range, got " +
                        std::to_string(v));
   };
-  req(p.rate > 0 && std::isfinite(p.rate), "rate", p.rate);
+  // [1, 10000] Hz (pivotplan-rt's rate is at most 10000 Hz too): the simulators count ticks
+  // and delay lines in ints of duration * rate; 1e-6 Hz would be one tick a week.
+  if (!(p.rate >= kMinSensorRate && p.rate <= kMaxSensorRate))
+    throw InputError("TactileSensorParams.rate: must be in [1, 10000] Hz, got " +
+                     std::to_string(p.rate));
   req(p.force_noise >= 0 && std::isfinite(p.force_noise), "force_noise", p.force_noise);
   req(p.torque_noise >= 0 && std::isfinite(p.torque_noise), "torque_noise", p.torque_noise);
   req(std::isfinite(p.force_bias), "force_bias", p.force_bias);

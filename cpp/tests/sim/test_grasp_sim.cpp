@@ -456,3 +456,24 @@ TEST(GraspSim, ACommandTheControllerRefusesIsAnErrorNotADrop) {
               1.0, {0.0, 10.0, 0.0});
   EXPECT_FALSE(L.dropped);
 }
+
+TEST(GraspSim, TheSensorRateAndTheRunLengthAreBounded) {
+  // 1e9 Hz overflowed an int (the tick count, a vector reserve); 1e-6 Hz simulated a 23 s
+  // plan in a single tick of 1e6 s.
+  ObjectModel o = ObjectModel::stockBox();
+  for (double rate : {1e9, 1e-6, 0.5, std::nan("")}) {
+    SCOPED_TRACE(rate);
+    TactileSensorParams s;
+    s.rate = rate;
+    pivotplan::test::expectInputError(
+        [&] { GraspSim sim(GraspSimParams{}, o, GripperModelParams{}, s); },
+        {"TactileSensorParams.rate", "must be in [1, 10000] Hz"});
+  }
+  TactileSensorParams s;
+  s.rate = 10000;
+  GraspSim sim(GraspSimParams{}, o, GripperModelParams{}, s);
+  SlipController ctrl(ctrlParams(0.5, o));
+  pivotplan::test::expectInputError(
+      [&] { sim.run(ctrl, ToolMotion::stationary(topGrasp()), {}, 1e300); },
+      {"GraspSim.run: duration", "more than 2000000 ticks"});
+}

@@ -128,6 +128,10 @@ struct GraspSimState {
   double drop_time = -1.0;  ///< when [s] (-1: never)
 };
 
+/// The most controller ticks one run() takes (duration * sensor rate): its log is ~300 bytes
+/// a tick.
+inline constexpr double kMaxRunTicks = 2e6;
+
 class GraspSim {
  public:
   /// Throws InputError naming the parameter (object mass, inertia, width, face; mu, pad.*,
@@ -137,7 +141,7 @@ class GraspSim {
 
   /// Run for `duration` [s] from the motion's start time, closing the loop around `controller`
   /// at the sensor rate; events are applied at the first controller tick at or after their time.
-  /// Throws InputError (no log) for: a duration not > 0 and finite; an event
+  /// Throws InputError (no log) for: a duration not in (0, kMaxRunTicks / rate]; an event
   /// with a non-finite time, or a Grasp / Hold value outside the controller's [min_force,
   /// max_force] (checked before the run); an event the controller refuses in its mode at that
   /// tick (SlipController::apply false).

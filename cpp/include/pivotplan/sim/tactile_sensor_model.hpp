@@ -7,9 +7,12 @@
 
 namespace pivotplan {
 
+/// Bounds of TactileSensorParams::rate [Hz].
+inline constexpr double kMinSensorRate = 1.0, kMaxSensorRate = 10000.0;
+
 /// Sensor parameters.
 struct TactileSensorParams {
-  double rate = 500.0;         ///< sample rate [Hz], > 0
+  double rate = 500.0;         ///< sample rate [Hz], in [kMinSensorRate, kMaxSensorRate]
   double force_noise = 0.02;   ///< standard deviation of each force component [N], >= 0
   double torque_noise = 2e-4;  ///< standard deviation of each moment component [N m], >= 0
   double force_bias = 0.0;     ///< bias of the tangential force components [N]
