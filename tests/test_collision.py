@@ -101,7 +101,7 @@ def test_object_allowed_against_fingers():
     X_OS[2, 3] = -0.06
     model.attach_object(pp.ObjectModel(name="object", mass=0.3, p_OCog=[0, 0, -0.06],
                                        shape=pp.Shape.box(0.07, 0.06, 0.16), X_OS=X_OS,
-                                       width=0.07))
+                                       width=0.07, mu=0.5))
     world = pp.CollisionWorld(model, robot_acm)
     assert world.acm.reason("object", "gripper_left_finger_link") == "object"
     assert not world.acm.is_allowed("object", "base_link")

@@ -159,6 +159,24 @@ def test_a_mimic_joint_on_the_chain_is_refused(tmp_path):
                 'name="wrist_3_joint"')
 
 
+@pytest.mark.parametrize("field,value,needle", [
+    ("mass", 1e-300, r"'E'\.mass: must be in \[0.0001, 1000\] kg"),
+    ("mass", 1e308, r"'E'\.mass: must be in \[0.0001, 1000\] kg"),
+    ("mu", 0.0, r"'E'\.mu: must be in \(0, 10\]"),
+])
+def test_an_unphysical_object_is_refused_before_it_plans(field, value, needle):
+    # Mass 1e-300 kg planned "Success" and the simulator then logged NaN with dropped=False.
+    E = pp.KnowledgeBase.default()["E"]
+    with pytest.raises(ValueError, match=needle):
+        pp.ObjectModel(name="E", mass=value if field == "mass" else E.mass, p_OCog=E.p_OCog,
+                       shape=E.shape, X_OS=E.X_OS, width=E.width,
+                       mu=value if field == "mu" else E.mu)
+    robot = pp.RobotModel.default()
+    setattr(E, field, value)  # a property write is not checked; attaching it is
+    with pytest.raises(ValueError, match=needle):
+        robot.attach_object(E)
+
+
 def test_the_simulator_refuses_a_grasp_force_outside_the_controllers_range():
     from pivotplan.grasping import GripperConfig, scripted_motion
     cfg, obj = GripperConfig.default(), pp.KnowledgeBase.default()["E"]

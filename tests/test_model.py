@@ -74,7 +74,8 @@ def test_jacobian_matches_finite_differences(robot, rng, frame):
 def test_pivot_turns_the_cog_about_the_closing_axis(robot, rng):
     cog = np.array([0.0, 0.0, 0.09])
     robot.attach_object(pp.ObjectModel(name="object", mass=0.4, p_OCog=cog,
-                                        shape=pp.Shape.box(0.05, 0.05, 0.2), width=0.05))
+                                        shape=pp.Shape.box(0.05, 0.05, 0.2), width=0.05,
+                                        mu=0.5))
     assert robot.dof == 10 and robot.joint_names[-1] == "pivot_joint"
     assert robot.pivot_index == 9
     q = random_q(robot, rng)
@@ -114,7 +115,8 @@ def test_bad_input_raises_value_error_naming_it(robot, tmp_path):
         robot.jacobian(q, "tool_frame")
     with pytest.raises(ValueError, match="'hand'"):
         robot.forward_kinematics(np.zeros(9), "hand")
-    bad = pp.ObjectModel(name="object", mass=1.0, p_OCog=[0, 0, 0.1], shape=pp.Shape.sphere(0.03))
+    bad = pp.ObjectModel(name="object", mass=1.0, p_OCog=[0, 0, 0.1], shape=pp.Shape.sphere(0.03),
+                         mu=0.5)
     bad.mass = -1.0
     with pytest.raises(ValueError, match=r"'object'\.mass"):
         robot.attach_object(bad)

@@ -113,7 +113,7 @@ def test_construction_checks_name_the_field():
 
 def test_the_sim_refuses_an_object_without_a_known_face():
     o = pp.ObjectModel(name="M", mass=0.3, p_OCog=[0, 0, 0.05],
-                       shape=pp.Shape.mesh("/nonexistent/thing.stl"), width=0.05)
+                       shape=pp.Shape.mesh("/nonexistent/thing.stl"), width=0.05, mu=0.5)
     cfg = GripperConfig.default()
     sp, _, g, s = cfg.sim_parts(pp.ObjectModel.stock_box())
     with pytest.raises(ValueError, match="ObjectModel.inertia"):  # no uniform-solid value

@@ -62,7 +62,7 @@ def test_config_file_with_overrides_and_a_y_closing_axis(tmp_path):
     # The pivot joint turns about y of the tip: a point on the object's y axis stays put,
     # one on its z axis moves on a circle about y.
     m.attach_object(pp.ObjectModel(name="object", mass=0.1, p_OCog=[0, 0, 0],
-                                   shape=pp.Shape.box(0.05, 0.05, 0.1)))
+                                   shape=pp.Shape.box(0.05, 0.05, 0.1), mu=0.5))
     q = np.zeros(m.dof)
     q1 = q.copy()
     q1[m.pivot_index] = 0.3

@@ -303,7 +303,8 @@ def test_cache_folder_precedence(monkeypatch, tmp_path):
 
 def test_cached_matrix_with_an_object_adds_its_contacts_after_the_cache(ur5, cache):
     ur5.attach_object(pp.ObjectModel(name="object", mass=0.2, p_OCog=[0, 0, -0.05],
-                                     shape=pp.Shape.box(0.06, 0.06, 0.15), width=0.06))
+                                     shape=pp.Shape.box(0.06, 0.06, 0.15), width=0.06,
+                                     mu=0.5))
     acm = pp.AllowedCollisionMatrix.cached(ur5, samples=100)
     reference = pp.AllowedCollisionMatrix.compute(ur5, samples=100)
     assert acm == reference

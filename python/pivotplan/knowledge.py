@@ -119,8 +119,11 @@ def _parse_object(name: str, f: Fields) -> ObjectModel:
     width = f.number("width", size[0], positive=True)
     inertia = f.number("inertia", nonnegative=True) if f.has("inertia") else math.nan
     f.check_unknown()
-    return ObjectModel(name=name, mass=mass, p_OCog=cog, shape=geometry, X_OS=X_OS, width=width,
-                       mu=mu, inertia=inertia, description=description)
+    try:
+        return ObjectModel(name=name, mass=mass, p_OCog=cog, shape=geometry, X_OS=X_OS,
+                           width=width, mu=mu, inertia=inertia, description=description)
+    except ValueError as exc:  # the C++ check (physical ranges, bounds), placed in the file
+        raise SchemaError(f"{f.where}: {exc}") from None
 
 
 def object_from_entry(name: str, entry: dict, where: str) -> ObjectModel:

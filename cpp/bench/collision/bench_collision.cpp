@@ -114,6 +114,8 @@ void printPairs(int reps, const std::string& sphere) {
 void printCapsule(int reps) {
   RobotModel model = DefaultRobot::load(std::string(PIVOTPLAN_DATA_DIR) + "/urdf/donbot.urdf");
   ObjectModel o;
+  o.mass = 0.4;
+  o.mu = 0.5;
   o.shape = Shape::capsule(0.03, 0.15);
   o.width = 0.06;
   model.attachObject(o);
@@ -154,6 +156,7 @@ void printFullStep(int reps) {
   const double acm_ms = std::chrono::duration<double, std::milli>(Clock::now() - t_acm0).count();
   ObjectModel o;
   o.mass = 0.4;
+  o.mu = 0.5;
   o.shape = Shape::box(0.07, 0.06, 0.18);
   o.X_OS = pose(0, 0, -0.07);
   o.width = 0.07;

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   RobotModel model = DefaultRobot::load(urdf);
   ObjectModel o;
   o.mass = 0.5;
+  o.mu = 0.5;
   o.p_OCog = Eigen::Vector3d(0, 0, 0.08);
   o.shape = Shape::box(0.06, 0.06, 0.16);
   model.attachObject(o);

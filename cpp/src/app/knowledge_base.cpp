@@ -64,6 +64,20 @@ ObjectModel parseObject(const std::string& name, detail::YamlFields& f) {
     if (!(o.inertia >= 0)) f.fail("inertia", "must be >= 0, got " + std::to_string(o.inertia));
   }
   f.checkUnknown();
+  // ObjectModel's own ranges (mass, mu, bounds of the shape and positions), as Python's
+  // knowledge base applies them; its message "object 'E'.<field>: ..." placed in the file.
+  try {
+    o.validate("object");
+  } catch (const InputError& e) {
+    std::string rest = e.what();
+    const std::string prefix = "object '" + name + "'.";
+    if (rest.rfind(prefix, 0) == 0) rest = rest.substr(prefix.size());
+    const std::size_t colon = rest.find(": ");
+    std::string key = colon == std::string::npos ? "" : rest.substr(0, colon);
+    if (key == "p_OCog") key = "cog";
+    if (key == "X_OS") key = "shape_center";
+    f.fail(key, colon == std::string::npos ? rest : rest.substr(colon + 2));
+  }
   return o;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 #include "pivotplan/common/error.hpp"
 
@@ -10,6 +11,12 @@ namespace pivotplan {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string num(double v) {  // 1e+308 rather than std::to_string's 309 digits
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
 
 // The shape's own axis-aligned box in S (edge lengths [m]); NaN for a mesh.
 Eigen::Vector3d ownBox(const Shape& s) noexcept {
@@ -36,17 +43,32 @@ void ObjectModel::validate(const std::string& what) const {
     if (!(v >= 0.0) || !std::isfinite(v))
       fail(field, "must be >= 0 and finite, got " + std::to_string(v));
   };
-  nonnegative(mass, "mass");
+  auto within = [&](double v, double lo, double hi, const char* field, const char* unit) {
+    if (!(v >= lo && v <= hi))
+      fail(field, "must be in [" + num(lo) + ", " + num(hi) + "] " + unit + ", got " + num(v));
+  };
+  // A physical range: the simulator's dynamics divide by the mass (1e-300 kg overflows) and
+  // multiply by it (1e308 kg overflows).
+  within(mass, kMinMass, kMaxMass, "mass", "kg");
   nonnegative(width, "width");
-  nonnegative(mu, "mu");
-  if (!std::isnan(inertia)) nonnegative(inertia, "inertia");
+  if (!std::isnan(inertia)) within(inertia, 0.0, kMaxInertia, "inertia", "kg m^2");
+  auto bounded = [&](const Eigen::Vector3d& p, const char* field) {
+    if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinate))
+      fail(field, "components must be within +-" + num(kMaxCoordinate) + " m, got [" + num(p.x()) +
+                      ", " + num(p.y()) + ", " + num(p.z()) + "]");
+  };
   if (!p_OCog.allFinite()) fail("p_OCog", "not finite");
+  bounded(p_OCog, "p_OCog");
   if (!X_OS.matrix().allFinite()) fail("X_OS", "not finite");
+  bounded(X_OS.translation(), "X_OS");
   const Eigen::Matrix3d R = X_OS.linear();
   if (!(R.transpose() * R).isApprox(Eigen::Matrix3d::Identity(), 1e-6) || R.determinant() < 0 ||
       !X_OS.matrix().row(3).isApprox(Eigen::RowVector4d(0, 0, 0, 1)))
     fail("X_OS", "not a rigid transform (orthonormal rotation)");
   shape.validate(where + "shape");
+  if (!(mu > 0.0 && mu <= kMaxMu))
+    fail("mu",
+         "must be in (0, " + num(kMaxMu) + "] (the nominal pad/object friction), got " + num(mu));
 }
 
 Eigen::Vector3d ObjectModel::extent() const noexcept {

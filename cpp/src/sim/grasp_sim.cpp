@@ -34,6 +34,7 @@ GraspSim::GraspSim(const GraspSimParams& p, const ObjectModel& o, const GripperM
   auto req = [](bool ok, const std::string& f, double v) {
     if (!ok) throw InputError(f + ": out of range, got " + std::to_string(v));
   };
+  o.validate("GraspSim: object");  // mass, mu, inertia in their physical ranges, ...
   req(o.mass > 0 && std::isfinite(o.mass), "ObjectModel.mass (must be > 0)", o.mass);
   req(o.inertiaCog() >= 0 && std::isfinite(o.inertiaCog()), "ObjectModel.inertia (must be >= 0)",
       o.inertiaCog());
@@ -195,8 +196,9 @@ bool GraspSim::outsideFace(const Eigen::Vector2d& s, double theta, double r) con
 }
 
 void GraspSim::fingerWrenches(Wrench* w0, Wrench* w1) const noexcept {
-  const double fn = st_.dropped ? 0.0 : grip_.padForce();
-  Eigen::Vector3d lambda = st_.dropped ? Eigen::Vector3d::Zero() : st_.lambda;
+  const bool gone = st_.dropped || st_.diverged;
+  const double fn = gone ? 0.0 : grip_.padForce();
+  Eigen::Vector3d lambda = gone ? Eigen::Vector3d::Zero() : st_.lambda;
   // The pads feel the negative of their wrench on the object, half each.
   if (w0) *w0 << -fn, -0.5 * lambda[0], -0.5 * lambda[1], -0.5 * lambda[2], 0, 0;
   if (w1) *w1 << fn, -0.5 * lambda[0], -0.5 * lambda[1], -0.5 * lambda[2], 0, 0;
@@ -210,7 +212,7 @@ void GraspSim::advance(double force_cmd, bool open) noexcept {
   const double t = st_.t;
   for (int j = 0; j < sub_; ++j) {
     grip_.step(f, o, h_);
-    if (!st_.dropped) physicsStep(t + j * h_, h_);
+    if (!st_.dropped && !st_.diverged) physicsStep(t + j * h_, h_);
   }
   st_.t = t + period();
 }
@@ -249,6 +251,7 @@ GraspSim::ContactDynamics GraspSim::contactDynamics(double ts) const noexcept {
 }
 
 void GraspSim::physicsStep(double ts, double h) noexcept {
+  const Eigen::Vector3d q_before = st_.q, qd_before = st_.qd;
   const ContactDynamics d = contactDynamics(ts);
   const double fn = grip_.padForce();
   Eigen::Vector3d b = Eigen::Vector3d::Zero();  // viscous terms of both pads
@@ -259,6 +262,18 @@ void GraspSim::physicsStep(double ts, double h) noexcept {
                                    : rigidContactStep(d.Mu, d.u, d.Qu, b, fn, h);
   st_.qd = d.T * unew;
   st_.q += h * st_.qd;
+  if (!st_.q.allFinite() || !st_.qd.allFinite() || !st_.lambda.allFinite() ||
+      !st_.elastic.allFinite()) {
+    // The integration broke down: keep the last finite state and stop stepping the object
+    // (run() turns this into an error; see GraspSimState::diverged).
+    st_.q = q_before;
+    st_.qd = qd_before;
+    st_.lambda.setZero();
+    st_.elastic.setZero();
+    st_.diverged = true;
+    st_.diverge_time = ts;
+    return;
+  }
   if (outsideFace(st_.q.head<2>(), st_.q[2], patchRadius())) {
     st_.dropped = true;
     st_.drop_time = ts;
@@ -451,6 +466,12 @@ GraspSimLog GraspSim::runLoop(SlipController& ctrl, const ToolMotion& motion,
     const ControlOutput out = ctrl.step(mw0, mw1, period());
     logTick(log, out, mw0, mw1);
     advance(out.force, out.mode == GraspMode::Open);
+    if (st_.diverged)
+      throw InputError("GraspSim.run: the simulated state became non-finite at t = " +
+                       std::to_string(st_.diverge_time) + " s (object '" + obj_.name + "', mass " +
+                       std::to_string(obj_.mass) + " kg, inertia " +
+                       std::to_string(obj_.inertiaCog()) + " kg m^2, mu " + std::to_string(p_.mu) +
+                       "): the object, contact or motion is outside what the simulator integrates");
   }
   log.dropped = st_.dropped;
   log.drop_time = st_.drop_time;

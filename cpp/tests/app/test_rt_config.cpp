@@ -166,6 +166,18 @@ TEST_F(RtConfigFiles, FilesItNamesAreCheckedToo) {
   EXPECT_NE(error(edit("object: E", "object: X") + "knowledge_base: kb.yaml\n")
                 .find("rt.yaml: knowledge_base: kb.yaml: objects.X.inertia: must be >= 0"),
             std::string::npos);
+  // ObjectModel's ranges, as the Python knowledge base applies them (mass 1e308 kg, a shape
+  // centre 1e154 m away), placed in the file.
+  for (const auto& [entry, needle] :
+       {std::pair<std::string, std::string>{"mass: 1e308, cog: [0, 0, 0], mu: 0.5",
+                                            "objects.X.mass: must be in [0.0001, 1000] kg"},
+        {"mass: 1, cog: [0, 0, 0], shape_center: [0, 0, 1e154], mu: 0.5",
+         "objects.X.shape_center: components must be within +-1000 m"},
+        {"mass: 1, cog: [0, 0, 0], mu: 11", "objects.X.mu: must be in (0, 10]"}}) {
+    write("kb.yaml", "objects:\n  X: {shape: {type: box, size: [0.1, 0.1, 0.1]}, " + entry + "}\n");
+    const std::string e = error(edit("object: E", "object: X") + "knowledge_base: kb.yaml\n");
+    EXPECT_NE(e.find("rt.yaml: knowledge_base: kb.yaml: " + needle), std::string::npos) << e;
+  }
   write("bin.yaml", std::string("rate: 5\n\xff\xfe", 10));
   try {
     loadRtConfig(dir + "/bin.yaml");

@@ -134,6 +134,7 @@ TEST(Acm, ObjectAllowedAgainstFingersNotBase) {
   const auto robot_acm = AllowedCollisionMatrix::compute(model, fewSamples());
   ObjectModel o;
   o.mass = 0.3;
+  o.mu = 0.5;
   o.shape = Shape::box(0.07, 0.06, 0.16);  // 0.07 along the closing axis = the width
   o.X_OS = pose(Eigen::Vector3d(0, 0, -0.06));
   o.width = 0.07;

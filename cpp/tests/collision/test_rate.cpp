@@ -23,6 +23,7 @@ RobotModel robotWithObject() {
   RobotModel model = DefaultRobot::load(std::string(PIVOTPLAN_DATA_DIR) + "/urdf/donbot.urdf");
   ObjectModel o;
   o.mass = 0.5;
+  o.mu = 0.5;
   o.p_OCog = Vector3d(0, 0, -0.06);
   o.shape = Shape::box(0.07, 0.06, 0.16);
   o.X_OS = pose(Vector3d(0, 0, -0.06));

@@ -19,6 +19,7 @@ ObjectModel boxObject(const Eigen::Vector3d& size, const Eigen::Isometry3d& X_OS
   ObjectModel o;
   o.name = "E";
   o.mass = 0.4;
+  o.mu = 0.5;
   o.p_OCog = X_OS.translation();
   o.shape = Shape::box(size.x(), size.y(), size.z());
   o.X_OS = X_OS;
@@ -143,4 +144,42 @@ TEST(ObjectModel, ValidateNamesTheField) {
   o = good;
   o.name.clear();
   expectInputError([&] { o.validate(); }, "object.name");
+}
+
+TEST(ObjectModel, ValidateRefusesUnphysicalMassFrictionInertiaAndFarPositions) {
+  // Mass 0, 1e-300 or 1e308 kg and mu 0 planned "Success", and the simulator then ran on
+  // NaN samples; a shape centre at 1e154 m reached FCL.
+  const ObjectModel good =
+      boxObject(Eigen::Vector3d(0.06, 0.06, 0.1), Eigen::Isometry3d::Identity());
+  ObjectModel o = good;
+  for (double m : {0.0, 1e-300, 9e-5, 1001.0, 1e308}) {
+    SCOPED_TRACE(m);
+    o.mass = m;
+    expectInputError([&] { o.validate("kb"); }, {"kb 'E'.mass", "must be in [0.0001, 1000] kg"});
+  }
+  o.mass = 1e-4;
+  EXPECT_NO_THROW(o.validate());
+  o.mass = 1e3;
+  EXPECT_NO_THROW(o.validate());
+  o = good;
+  for (double mu : {0.0, -0.5, 10.5, std::numeric_limits<double>::infinity()}) {
+    SCOPED_TRACE(mu);
+    o.mu = mu;
+    expectInputError([&] { o.validate(); }, {"'E'.mu", "must be in (0, 10]"});
+  }
+  o.mu = 10.0;
+  EXPECT_NO_THROW(o.validate());
+  o = good;
+  o.inertia = 1e308;
+  expectInputError([&] { o.validate(); }, {"'E'.inertia", "[0, 1000] kg m^2"});
+  o = good;
+  o.X_OS.translation() = Eigen::Vector3d(0, 0, 1e154);
+  expectInputError([&] { o.validate(); }, {"'E'.X_OS", "within +-1000 m", "1e+154"});
+  o = good;
+  o.p_OCog = Eigen::Vector3d(0, -2e3, 0.05);
+  expectInputError([&] { o.validate(); }, {"'E'.p_OCog", "within +-1000 m", "-2000"});
+  o = good;
+  o.shape = Shape::box(0.06, 0.09, 1e300);
+  expectInputError([&] { o.validate(); }, {"'E'.shape", "size z must be at most 1000 m"});
+  EXPECT_ANY_THROW(ObjectModel().validate());  // mass and mu not set
 }

@@ -36,6 +36,7 @@ inline Eigen::VectorXd randomQ(const RobotModel& model, std::mt19937& rng) {
 inline ObjectModel testObject() {
   ObjectModel o;
   o.mass = 0.5;
+  o.mu = 0.5;
   o.p_OCog = Eigen::Vector3d(0.0, 0.01, 0.08);
   o.shape = Shape::box(0.06, 0.06, 0.16);
   o.X_OS.translation() = Eigen::Vector3d(0, 0, 0.06);

@@ -21,6 +21,7 @@ inline ObjectModel bottle() {
   ObjectModel o;
   o.name = "bottle";
   o.mass = 0.5;
+  o.mu = 0.5;
   o.p_OCog = Eigen::Vector3d(0, 0, 0.08);
   o.shape = Shape::cylinder(0.03, 0.2);
   o.X_OS.translation() = Eigen::Vector3d(0, 0, 0.07);

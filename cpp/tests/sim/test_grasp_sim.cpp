@@ -477,3 +477,37 @@ TEST(GraspSim, TheSensorRateAndTheRunLengthAreBounded) {
       [&] { sim.run(ctrl, ToolMotion::stationary(topGrasp()), {}, 1e300); },
       {"GraspSim.run: duration", "more than 2000000 ticks"});
 }
+
+TEST(GraspSim, ANonFiniteStateIsAnErrorNotANormalRun) {
+  // The object's mass and friction are in range now (ObjectModel::validate), but a motion can
+  // still be beyond what the integrator takes: a tool turning at 1e200 rad/s (the centrifugal
+  // load overflows). The run used to return thousands of NaN samples with dropped = false.
+  ObjectModel o = ObjectModel::stockBox();
+  std::vector<ToolMotionSample> smp(2);
+  for (int i = 0; i < 2; ++i) {
+    smp[i].t = i;
+    smp[i].X_WT = topGrasp();
+    smp[i].w_WT = Eigen::Vector3d(1e200, 0, 0);
+  }
+  GraspSim sim(GraspSimParams{}, o, GripperModelParams{}, quietSensor());
+  SlipController ctrl(ctrlParams(0.5, o));
+  pivotplan::test::expectInputError(
+      [&] {
+        sim.run(ctrl, ToolMotion(smp), {{0.0, GraspCommand::Grasp, 10.0, -1}}, 1.0,
+                {0.0, 10.0, 0.0});
+      },
+      {"GraspSim.run: the simulated state became non-finite at t = ", "object 'box'"});
+  // Stepping by hand (the device emulators) flags it and keeps the last finite state.
+  sim.reset(ToolMotion(smp), {0.0, 10.0, 0.0});
+  for (int k = 0; k < 50 && !sim.state().diverged; ++k) sim.advance(10.0, false);
+  EXPECT_TRUE(sim.state().diverged);
+  EXPECT_TRUE(sim.state().q.allFinite());
+  Wrench w0, w1;
+  sim.fingerWrenches(&w0, &w1);
+  EXPECT_TRUE(w0.allFinite() && w1.allFinite());
+  // An object out of range is refused when the simulator is made.
+  o.mass = 1e-300;
+  pivotplan::test::expectInputError(
+      [&] { GraspSim s(GraspSimParams{}, o, GripperModelParams{}, quietSensor()); },
+      {"GraspSim: object 'box'.mass", "[0.0001, 1000] kg"});
+}

@@ -374,6 +374,7 @@ ObjectModel objectE() {
   ObjectModel o;
   o.name = "E";
   o.mass = 0.51;
+  o.mu = 0.5;
   o.p_OCog = Eigen::Vector3d(0, 0, 0.06);
   o.shape = Shape::box(0.06, 0.09, 0.17);
   o.X_OS.translation() = Eigen::Vector3d(0, 0, 0.06);

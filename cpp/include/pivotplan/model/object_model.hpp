@@ -16,22 +16,29 @@
 
 namespace pivotplan {
 
+/// Bounds of ObjectModel::validate: mass [kg], mu [-] (as GraspSimParams::mu), inertia [kg m^2].
+inline constexpr double kMinMass = 1e-4, kMaxMass = 1e3;
+inline constexpr double kMaxMu = 10.0;
+inline constexpr double kMaxInertia = 1e3;
+
 struct ObjectModel {
   std::string name = "object";  ///< Its name (its obstacle's name in a scene), non-empty.
   std::string description;      ///< Free text (the knowledge base's).
-  double mass = 0.0;            ///< [kg], >= 0.
+  double mass = 0.0;            ///< [kg], in [kMinMass, kMaxMass] (0 here: not set).
   Eigen::Vector3d p_OCog = Eigen::Vector3d::Zero();  ///< CoG offset from the grasp point, in O [m].
   Shape shape;                                       ///< Collision shape, in its frame S.
   Eigen::Isometry3d X_OS = Eigen::Isometry3d::Identity();  ///< Pose of S in O (rigid).
   double width = 0.0;  ///< Between the finger pads when grasped [m], >= 0 (0: keep the opening).
-  double mu = 0.0;     ///< Nominal friction coefficient pad/object [-], >= 0 (0: unknown).
+  double mu = 0.0;  ///< Nominal friction coefficient pad/object [-], in (0, kMaxMu] (0: not set).
   /// Inertia about the axis through the CoG parallel to x_O [kg m^2], >= 0. NaN: that of a
   /// uniform solid filling the shape's extent in O, mass (ey^2 + ez^2) / 12 (see extent()).
   double inertia = std::numeric_limits<double>::quiet_NaN();
 
   /// Throws InputError naming `what`, the object and the bad field ("<what> 'E'.mass: ...")
-  /// unless: the name is non-empty; mass, width, mu >= 0 and finite; p_OCog finite; the
-  /// shape valid (Shape::validate); X_OS finite and rigid; inertia NaN or finite and >= 0.
+  /// unless: the name is non-empty; mass in [kMinMass, kMaxMass]; mu in (0, kMaxMu]; width
+  /// >= 0 and finite; p_OCog and X_OS's position finite and within +-kMaxCoordinate; the shape
+  /// valid (Shape::validate); X_OS rigid; inertia NaN or in [0, kMaxInertia]. A default
+  /// ObjectModel (mass and mu 0: not set) does not validate.
   void validate(const std::string& what = "object") const;
 
   /// Edge lengths [m] of the axis-aligned box in O around the shape: |R_OS| d, d the shape's

@@ -126,6 +126,10 @@ struct GraspSimState {
   bool sticking = true;     ///< the contact stuck in the last step
   bool dropped = false;     ///< the object fell
   double drop_time = -1.0;  ///< when [s] (-1: never)
+  /// The integration broke down (a non-finite state): the object is no longer stepped, q and
+  /// qd keep their last finite values, the pads feel nothing. run() throws InputError then.
+  bool diverged = false;
+  double diverge_time = -1.0;  ///< when [s] (-1: never)
 };
 
 /// The most controller ticks one run() takes (duration * sensor rate): its log is ~300 bytes
@@ -134,8 +138,8 @@ inline constexpr double kMaxRunTicks = 2e6;
 
 class GraspSim {
  public:
-  /// Throws InputError naming the parameter (object mass, inertia, width, face; mu, pad.*,
-  /// dt, ...).
+  /// Throws InputError naming the parameter (the object as ObjectModel::validate checks it,
+  /// its width > 0 and its face; mu, pad.*, dt, ...; TactileSensorParams as validateSensor).
   GraspSim(const GraspSimParams& params, const ObjectModel& object,
            const GripperModelParams& gripper, const TactileSensorParams& sensor);
 
@@ -144,7 +148,8 @@ class GraspSim {
   /// Throws InputError (no log) for: a duration not in (0, kMaxRunTicks / rate]; an event
   /// with a non-finite time, or a Grasp / Hold value outside the controller's [min_force,
   /// max_force] (checked before the run); an event the controller refuses in its mode at that
-  /// tick (SlipController::apply false).
+  /// tick (SlipController::apply false); and a state that turns non-finite during the run
+  /// (GraspSimState::diverged). A returned log is a normal run: every sample finite.
   GraspSimLog run(SlipController& controller, const ToolMotion& motion,
                   const std::vector<GraspCommandEvent>& events, double duration,
                   const GraspSimInit& init = {});
