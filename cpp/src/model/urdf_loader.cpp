@@ -72,11 +72,22 @@ std::string captured(F&& f) {
 
 std::string suffix(const std::string& log) { return log.empty() ? "" : ": " + log; }
 
+std::string num(double v) {  // 1e+308 rather than std::to_string's 309 digits
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
+// Bounds of the largest component of a joint <axis xyz>: a direction, normalized here; outside
+// them the numbers are a typo (and squaring them would overflow or underflow).
+constexpr double kMinAxisComponent = 1e-6, kMaxAxisComponent = 1e6;
+
 Eigen::Isometry3d toIsometry(const urdf::Pose& p, const std::string& what) {
   const Eigen::Vector3d t(p.position.x, p.position.y, p.position.z);
   const Eigen::Vector4d r(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z);
   if (!t.allFinite() || !r.allFinite() || !(r.norm() > 0.0))
     throw InputError(what + ": <origin> is not finite (xyz or rpy)");
+  validatePosition(t, what, "<origin> xyz");  // FCL's GJK aborts on astronomic poses
   Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
   X.linear() = Eigen::Quaterniond(r[0], r[1], r[2], r[3]).normalized().toRotationMatrix();
   X.translation() = t;
@@ -204,6 +215,12 @@ JointInfo chainJoint(const urdf::Joint& j, const std::string& where, bool has_ra
     info.lower = j.limits->lower;
     info.upper = j.limits->upper;
     if (!(info.lower <= info.upper)) throw InputError(jwhere + ": limit lower > upper");
+    // A prismatic joint's position is a length that reaches the collision world (kinematics).
+    if (info.type == JointType::Prismatic &&
+        !(std::abs(info.lower) <= kMaxCoordinate && std::abs(info.upper) <= kMaxCoordinate))
+      throw InputError(jwhere + ": <limit> lower and upper of a prismatic joint must be within +-" +
+                       num(kMaxCoordinate) + " m (got [" + num(info.lower) + ", " +
+                       num(info.upper) + "])");
   }
   if (!j.limits || !(j.limits->velocity > 0.0) || !std::isfinite(j.limits->velocity))
     throw InputError(jwhere + ": <limit velocity> must be positive");
@@ -232,6 +249,7 @@ struct UrdfBuilder {
   Shape meshShape(const urdf::Mesh& mesh, const std::string& link, const std::string& gwhere,
                   std::shared_ptr<MeshReport>* report);
   void checkOptions();
+  void checkMimics();
 };
 
 void UrdfBuilder::addChainJoints(const KDL::Chain& chain) {
@@ -280,9 +298,16 @@ Body UrdfBuilder::makeBody(const urdf::Link& link, int parent) {
   b.joint_type = jointType(j);  // floating/planar off the chain: frozen (fixed)
   if (b.joint_type != JointType::Fixed) {
     const Eigen::Vector3d axis(j.axis.x, j.axis.y, j.axis.z);
-    if (!(axis.norm() > 0.0) || !axis.allFinite())
-      throw InputError(jwhere + " has a zero or non-finite axis");
-    b.axis_J = axis.normalized();
+    // Scaled by its largest component before normalizing: the norm of 1e300 1e300 1e300
+    // overflows (normalized() then gives zero) and that of 1e-300 0 0 underflows.
+    const double largest = axis.cwiseAbs().maxCoeff();
+    if (!(largest >= kMinAxisComponent && largest <= kMaxAxisComponent))
+      throw InputError(jwhere + ": <axis xyz> [" + num(axis.x()) + " " + num(axis.y()) + " " +
+                       num(axis.z()) +
+                       "] is not a direction: zero, non-finite, or its largest component "
+                       "outside [" +
+                       num(kMinAxisComponent) + ", " + num(kMaxAxisComponent) + "] in magnitude");
+    b.axis_J = (axis / largest).normalized();
   }
   const auto it = dof_of_link.find(link.name);
   if (it != dof_of_link.end()) b.dof = it->second;
@@ -308,6 +333,37 @@ void UrdfBuilder::addGeometries(const urdf::Link& link, int body) {
       g.mesh_report = report;
     }
     model.link_geometries_.push_back(g);
+  }
+  // Visual elements are not used here, but their numbers are checked as collision ones are
+  // (a viewer reads them): a finite origin within +-kMaxCoordinate, valid dimensions.
+  k = 0;
+  for (const auto& vis : link.visual_array) {
+    const std::string vwhere = where + ": link '" + link.name + "' <visual> " + std::to_string(k++);
+    if (!vis) throw InputError(vwhere + " could not be read");
+    toIsometry(vis->origin, vwhere);
+    if (!vis->geometry) continue;  // urdfdom requires a geometry; nothing to check
+    const urdf::Geometry& geo = *vis->geometry;
+    switch (geo.type) {
+      case urdf::Geometry::BOX: {
+        const auto& box = static_cast<const urdf::Box&>(geo);
+        Shape::box(box.dim.x, box.dim.y, box.dim.z).validate(vwhere);
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& c = static_cast<const urdf::Cylinder&>(geo);
+        Shape::cylinder(c.radius, c.length).validate(vwhere);
+        break;
+      }
+      case urdf::Geometry::SPHERE:
+        Shape::sphere(static_cast<const urdf::Sphere&>(geo).radius).validate(vwhere);
+        break;
+      case urdf::Geometry::MESH: {
+        const auto& mesh = static_cast<const urdf::Mesh&>(geo);
+        Shape::mesh(mesh.filename, Eigen::Vector3d(mesh.scale.x, mesh.scale.y, mesh.scale.z))
+            .validate(vwhere);
+        break;
+      }
+    }
   }
 }
 
@@ -358,6 +414,7 @@ Shape UrdfBuilder::meshShape(const urdf::Mesh& mesh, const std::string& link,
   const std::string path = resolveMesh(mesh.filename, base_dir, options, gwhere);
   const Eigen::Vector3d scale(mesh.scale.x, mesh.scale.y, mesh.scale.z);
   if (!scale.allFinite()) throw InputError(gwhere + ": mesh scale is not finite");
+  Shape::mesh(path, scale).validate(gwhere);  // the scale's bounds, before the hull is made
   MeshCollision mode = options.mesh_collision;
   const auto it = options.link_mesh_collision.find(link);
   if (it != options.link_mesh_collision.end()) mode = it->second;
@@ -384,8 +441,42 @@ Shape UrdfBuilder::meshShape(const urdf::Mesh& mesh, const std::string& link,
   return Shape::mesh(info.path, scale);
 }
 
+namespace {
+
+const char* urdfTypeName(const urdf::Joint& j) {
+  switch (j.type) {
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    case urdf::Joint::FIXED: return "fixed";
+    default: return "of unknown type";
+  }
+}
+
+}  // namespace
+
 // --- step 7: the options against the model ----------------------------------------------------
+namespace {
+
+// A list of joint names of the options must not name a joint twice.
+void requireDistinct(const std::vector<std::string>& names, const std::string& where,
+                     const char* option) {
+  std::unordered_set<std::string> seen;
+  for (const std::string& n : names)
+    if (!seen.insert(n).second)
+      throw InputError(where + ": ModelOptions." + option + " lists joint '" + n + "' twice");
+}
+
+}  // namespace
+
 void UrdfBuilder::checkOptions() {
+  if (!(options.max_gripper_opening > 0.0) || !std::isfinite(options.max_gripper_opening))
+    throw InputError("ModelOptions.max_gripper_opening must be positive and finite");
+  requireDistinct(options.finger_joints, where, "finger_joints");
+  requireDistinct(options.base_joints, where, "base_joints");
+  const double half = 0.5 * options.max_gripper_opening;
   for (const std::string& fj : options.finger_joints) {
     bool found = false;
     for (const Body& b : model.bodies_)
@@ -396,24 +487,88 @@ void UrdfBuilder::checkOptions() {
                            "' lies on the chain; fingers must branch off it");
       }
     if (!found) throw InputError(where + ": unknown finger joint '" + fj + "'");
+    // Each finger is frozen at half the opening, a length in [0, max_gripper_opening / 2]: the
+    // joint must be prismatic and its limits must hold that range.
+    const urdf::JointConstSharedPtr j = urdf.getJoint(fj);
+    const std::string fwhere = where + ": finger joint '" + fj + "'";
+    if (j->type != urdf::Joint::PRISMATIC)
+      throw InputError(fwhere + " is " + urdfTypeName(*j) +
+                       "; finger joints must be prismatic (each is set to half the gripper "
+                       "opening [m])");
+    if (!j->limits || facts.joints_without_range.count(fj))
+      throw InputError(fwhere + ": <limit> needs both lower and upper");
+    const double lo = j->limits->lower, hi = j->limits->upper;
+    if (!(lo <= hi)) throw InputError(fwhere + ": limit lower " + num(lo) + " > upper " + num(hi));
+    constexpr double kTol = 1e-9;  // [m]: "0.055" for half of "0.11"
+    if (!(lo <= kTol && hi >= half - kTol))
+      throw InputError(
+          fwhere + ": its limits [" + num(lo) + ", " + num(hi) +
+          "] m do not hold the finger positions [0, " + num(half) +
+          "] m (half of ModelOptions.max_gripper_opening = " + num(options.max_gripper_opening) +
+          " m; pivotplan sets each finger to half the opening)");
   }
   for (const std::string& bj : options.base_joints) {
     bool found = false;
     for (const JointInfo& j : model.joints_) found = found || j.name == bj;
     if (!found) throw InputError(where + ": base joint '" + bj + "' is not a joint of the chain");
   }
+  if (options.pivot_joint.empty())
+    throw InputError(where + ": ModelOptions.pivot_joint: empty name");
+  if (urdf.getJoint(options.pivot_joint))
+    throw InputError(where + ": ModelOptions.pivot_joint '" + options.pivot_joint +
+                     "' is the name of a joint of the URDF; the virtual pivot joint needs a "
+                     "name of its own (a trajectory names each joint once)");
+  checkMimics();
   for (const auto& [link, mode] : options.link_mesh_collision)
     if (!urdf.getLink(link))
       throw InputError(where + ": ModelOptions.link_mesh_collision names unknown link '" + link +
                        "'");
-  if (!(options.max_gripper_opening > 0.0))
-    throw InputError("ModelOptions.max_gripper_opening must be positive");
   if (!(options.pivot_velocity_limit > 0.0) || !std::isfinite(options.pivot_velocity_limit))
     throw InputError("ModelOptions.pivot_velocity_limit must be positive and finite");
   closingFrame(options.pivot_axis_T);  // a closing axis perpendicular to the approach z_T
   for (double m : {options.security_margin, options.object_margin})
     if (!std::isnan(m) && !(m >= 0.0 && std::isfinite(m)))
       throw InputError("ModelOptions margins must be >= 0 and finite, or NaN (unset)");
+}
+
+// <mimic> is not modelled: every chain joint is an independent dof, every other joint frozen
+// (fingers at half the opening, the rest at 0). A mimic joint is accepted only where the
+// freezing gives what the mimic says: both it and the joint it follows are finger joints with
+// multiplier 1 and offset 0, or both are frozen at 0 and the offset is 0.
+void UrdfBuilder::checkMimics() {
+  enum class Role { Dof, Finger, Zero };
+  auto role = [&](const std::string& joint) {
+    for (const JointInfo& j : model.joints_)
+      if (j.name == joint) return Role::Dof;
+    for (const std::string& fj : options.finger_joints)
+      if (fj == joint) return Role::Finger;
+    return Role::Zero;  // fixed, off the chain, or outside the model (below no root)
+  };
+  for (const Body& b : model.bodies_) {
+    if (b.joint_name.empty()) continue;
+    const urdf::JointConstSharedPtr j = urdf.getJoint(b.joint_name);
+    if (!j || !j->mimic) continue;
+    const urdf::JointMimic& m = *j->mimic;
+    const std::string jwhere =
+        where + ": joint '" + j->name + "' <mimic joint='" + m.joint_name + "'>";
+    if (!urdf.getJoint(m.joint_name)) throw InputError(jwhere + ": no such joint");
+    const Role self = role(j->name), master = role(m.joint_name);
+    if (self == Role::Dof)
+      throw InputError(jwhere +
+                       ": mimic joints are not supported on the planned chain (it would be "
+                       "planned as an independent joint)");
+    if (master == Role::Dof)
+      throw InputError(jwhere + ": mimic joints are not supported: it follows the chain joint '" +
+                       m.joint_name + "', which is planned, while it would stay frozen");
+    const bool same =
+        self == master && m.offset == 0.0 && (self == Role::Zero || m.multiplier == 1.0);
+    if (!same)
+      throw InputError(jwhere + " (multiplier " + num(m.multiplier) + ", offset " + num(m.offset) +
+                       "): mimic joints are not supported (pivotplan freezes finger joints at "
+                       "half the opening and other joints off the chain at 0; only a finger "
+                       "following a finger with multiplier 1 and offset 0, or a frozen joint "
+                       "following a frozen one with offset 0, agrees with that)");
+  }
 }
 
 RobotModel RobotModel::fromUrdfFile(const std::string& path, const std::string& root,

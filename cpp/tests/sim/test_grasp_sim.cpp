@@ -417,3 +417,97 @@ TEST(GraspSim, ElasticPadsRingAtTheLinearModesOfPadStiffnessAndGravity) {
   EXPECT_NEAR(T, T0, 0.02 * T0);
   EXPECT_LT(L.slip.back(), 1e-3);  // it stuck: only the pads' elastic shear
 }
+
+TEST(GraspSim, ACommandTheControllerRefusesIsAnErrorNotADrop) {
+  // A grasp force of 500 N (the controller's max_force is 80 N) was refused by the controller
+  // without a word: it stayed open at force 0 and the run reported a dropped object.
+  ObjectModel o = ObjectModel::stockBox();
+  GraspSim sim(GraspSimParams{}, o, GripperModelParams{}, quietSensor());
+  SlipController ctrl(ctrlParams(0.5, o));
+  const ToolMotion still = ToolMotion::stationary(topGrasp());
+  pivotplan::test::expectInputError(
+      [&] {
+        sim.run(ctrl, still,
+                {{0.0, GraspCommand::Open, 0, -1}, {0.1, GraspCommand::Grasp, 500.0, -1}}, 1.0);
+      },
+      {"GraspSim.run: events[1] (grasp).value", "controller's [min_force, max_force]",
+       "[1.000000, 80.000000] N", "500"});
+  pivotplan::test::expectInputError(
+      [&] {
+        sim.run(ctrl, still, {{0.0, GraspCommand::Hold, 0.5, -1}}, 1.0);
+      },
+      {"events[0] (hold).value", "got 0.5"});
+  pivotplan::test::expectInputError(
+      [&] {
+        sim.run(ctrl, still, {{std::nan(""), GraspCommand::Release, 0, -1}}, 1.0);
+      },
+      {"events[0] (release).t: not finite"});
+  // Refused for the mode at its tick: pivoting with the fingers open.
+  pivotplan::test::expectInputError(
+      [&] {
+        sim.run(ctrl, still,
+                {{0.2, GraspCommand::Grasp, 10, -1}, {0.1, GraspCommand::Pivot, 0, -1}}, 1.0);
+      },
+      {"events[1] (pivot at t = 0.1", "refused it in mode 'open'"});
+  // In range and in order it runs and holds.
+  const GraspSimLog L =
+      sim.run(ctrl, still,
+              {{0.0, GraspCommand::Grasp, 10.0, -1}, {0.5, GraspCommand::SlipAvoidance, 0, -1}},
+              1.0, {0.0, 10.0, 0.0});
+  EXPECT_FALSE(L.dropped);
+}
+
+TEST(GraspSim, TheSensorRateAndTheRunLengthAreBounded) {
+  // 1e9 Hz overflowed an int (the tick count, a vector reserve); 1e-6 Hz simulated a 23 s
+  // plan in a single tick of 1e6 s.
+  ObjectModel o = ObjectModel::stockBox();
+  for (double rate : {1e9, 1e-6, 0.5, std::nan("")}) {
+    SCOPED_TRACE(rate);
+    TactileSensorParams s;
+    s.rate = rate;
+    pivotplan::test::expectInputError(
+        [&] { GraspSim sim(GraspSimParams{}, o, GripperModelParams{}, s); },
+        {"TactileSensorParams.rate", "must be in [1, 10000] Hz"});
+  }
+  TactileSensorParams s;
+  s.rate = 10000;
+  GraspSim sim(GraspSimParams{}, o, GripperModelParams{}, s);
+  SlipController ctrl(ctrlParams(0.5, o));
+  pivotplan::test::expectInputError(
+      [&] { sim.run(ctrl, ToolMotion::stationary(topGrasp()), {}, 1e300); },
+      {"GraspSim.run: duration", "more than 2000000 ticks"});
+}
+
+TEST(GraspSim, ANonFiniteStateIsAnErrorNotANormalRun) {
+  // The object's mass and friction are in range now (ObjectModel::validate), but a motion can
+  // still be beyond what the integrator takes: a tool turning at 1e200 rad/s (the centrifugal
+  // load overflows). The run used to return thousands of NaN samples with dropped = false.
+  ObjectModel o = ObjectModel::stockBox();
+  std::vector<ToolMotionSample> smp(2);
+  for (int i = 0; i < 2; ++i) {
+    smp[i].t = i;
+    smp[i].X_WT = topGrasp();
+    smp[i].w_WT = Eigen::Vector3d(1e200, 0, 0);
+  }
+  GraspSim sim(GraspSimParams{}, o, GripperModelParams{}, quietSensor());
+  SlipController ctrl(ctrlParams(0.5, o));
+  pivotplan::test::expectInputError(
+      [&] {
+        sim.run(ctrl, ToolMotion(smp), {{0.0, GraspCommand::Grasp, 10.0, -1}}, 1.0,
+                {0.0, 10.0, 0.0});
+      },
+      {"GraspSim.run: the simulated state became non-finite at t = ", "object 'box'"});
+  // Stepping by hand (the device emulators) flags it and keeps the last finite state.
+  sim.reset(ToolMotion(smp), {0.0, 10.0, 0.0});
+  for (int k = 0; k < 50 && !sim.state().diverged; ++k) sim.advance(10.0, false);
+  EXPECT_TRUE(sim.state().diverged);
+  EXPECT_TRUE(sim.state().q.allFinite());
+  Wrench w0, w1;
+  sim.fingerWrenches(&w0, &w1);
+  EXPECT_TRUE(w0.allFinite() && w1.allFinite());
+  // An object out of range is refused when the simulator is made.
+  o.mass = 1e-300;
+  pivotplan::test::expectInputError(
+      [&] { GraspSim s(GraspSimParams{}, o, GripperModelParams{}, quietSensor()); },
+      {"GraspSim: object 'box'.mass", "[0.0001, 1000] kg"});
+}

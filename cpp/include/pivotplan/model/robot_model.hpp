@@ -55,12 +55,15 @@ struct Body {
 /// base, the fingers, what the pivot joint is called). Generic code reads robot roles from
 /// here, never from joint names.
 struct ModelOptions {
-  /// The mobile base's joints on the chain (planar x, y, yaw; any names): they get the base's
-  /// regularization cost and acceleration limit in the planner. Empty: a fixed-base robot.
+  /// The mobile base's joints on the chain (planar x, y, yaw; any names), each named once:
+  /// they get the base's regularization cost and acceleration limit in the planner. Empty: a
+  /// fixed-base robot.
   std::vector<std::string> base_joints;
-  /// Name of the virtual pivot joint between the fingertips and a held object.
+  /// Name of the virtual pivot joint between the fingertips and a held object: non-empty and
+  /// no joint name of the URDF.
   std::string pivot_joint = "pivot_joint";
-  /// Prismatic finger joints off the chain; each is frozen at half the gripper opening.
+  /// Prismatic finger joints off the chain, each named once; each is frozen at half the
+  /// gripper opening, so its URDF limits must hold [0, max_gripper_opening / 2].
   std::vector<std::string> finger_joints;
   double gripper_opening = 0.0;       ///< Distance between the finger pads [m].
   double max_gripper_opening = 0.11;  ///< [m]
@@ -117,6 +120,19 @@ class RobotModel {
   /// their convex hull unless options say otherwise (see ModelOptions, meshReport). Checked
   /// before KDL sees the tree: its size and depth, links with two parents, floating or
   /// planar joints on the chain, every collision element (none is dropped).
+  /// Bounds (shape.hpp): every joint, collision and visual <origin xyz> component and every
+  /// prismatic chain joint's limits within +-kMaxCoordinate = 1e3 m; box sizes, radii and
+  /// lengths in (0, 1e3] m; mesh scales in [1e-6, 1e3] (a mesh's scaled vertices are bounded
+  /// like origins when the collision world loads it); a joint <axis xyz> is a direction whose
+  /// largest component lies in [1e-6, 1e6] in magnitude (it is normalized).
+  /// Not supported: <mimic> (every chain joint is an independent dof and every other joint is
+  /// frozen), so a mimic joint on the chain, one following a chain joint, and any other mimic
+  /// the freezing disagrees with are errors ("mimic joints are not supported"); a finger
+  /// following a finger with multiplier 1 and offset 0, or a frozen joint following a frozen
+  /// one with offset 0, passes.
+  /// The options are checked against the model: finger joints (ModelOptions::finger_joints)
+  /// prismatic, off the chain, with limits holding [0, max_gripper_opening / 2]; base joints on
+  /// the chain; no joint named twice in either list; the pivot joint's name not a URDF joint's.
   /// Parse a URDF file. Throws InputError naming the file, or the link, on any problem.
   static RobotModel fromUrdfFile(const std::string& path, const std::string& root,
                                  const std::string& tip, const ModelOptions& options = {});
