@@ -2,11 +2,13 @@
 from __future__ import annotations
 
 import math
+import numbers
 import re
 import reprlib
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import yaml
 
 
@@ -33,6 +35,20 @@ def show(v: Any, limit: int = _ECHO_LIMIT) -> str:
     however big or deeply nested v is."""
     text = _echo_repr.repr(v)
     return text if len(text) <= limit else text[:limit - 3] + "..."
+
+
+def finite_number(v: Any, where: str, error: type = ValueError) -> float:
+    """v as a float if it is a finite real number (not a bool), else `error` "<where>: expected a
+    finite number, got <v>". The one check of a number read from a file or a call."""
+    x = math.nan
+    if isinstance(v, numbers.Real) and not isinstance(v, (bool, np.bool_)):
+        try:
+            x = float(v)
+        except OverflowError:  # an int beyond the float range
+            pass
+    if not math.isfinite(x):
+        raise error(f"{where}: expected a finite number, got {show(v)}")
+    return x
 
 
 # At most this many nodes once aliases are expanded, more than the file's own nodes: an alias
@@ -220,8 +236,7 @@ class Fields:
     def number(self, key: str, default: Any = None, *, positive: bool = False,
                nonnegative: bool = False) -> float:
         v = _as_number(self._get(key, _REQUIRED if default is None else default))
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise SchemaError(f"{self.where}.{key}: expected a finite number, got {show(v)}")
+        finite_number(v, f"{self.where}.{key}", SchemaError)  # v itself in the messages below
         if positive and not v > 0:
             raise SchemaError(f"{self.where}.{key}: must be > 0, got {show(v)}")
         if nonnegative and not v >= 0:
@@ -232,13 +247,8 @@ class Fields:
         v = self._get(key, _REQUIRED if default is None else default)
         if not isinstance(v, (list, tuple)) or len(v) != n:
             raise SchemaError(f"{self.where}.{key}: expected a list of {n} numbers, got {show(v)}")
-        out = []
-        for i, x in enumerate(v):
-            x = _as_number(x)
-            if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x):
-                raise SchemaError(f"{self.where}.{key}[{i}]: expected a finite number, got {show(x)}")
-            out.append(float(x))
-        return out
+        return [finite_number(_as_number(x), f"{self.where}.{key}[{i}]", SchemaError)
+                for i, x in enumerate(v)]
 
     def version(self, key: str = "version", supported: int = 1) -> int:
         """The file format version: `supported` (the default when absent), anything else is

@@ -77,7 +77,7 @@ def check_goal(goal, where: str = "goal") -> dict:
     """The goal dict with its values normalised (numpy arrays, float targets); ValueError naming
     `where` and the field for an unknown kind, a missing or unknown field, or a value of the
     wrong type, shape or range."""
-    from ._yaml import show
+    from ._yaml import finite_number, show
     if not isinstance(goal, dict):
         raise ValueError(f"{where}: expected a goal dict (position_goal, orientation_goal, "
                          f"axis_goal, joint_goal), got {show(goal)}")
@@ -120,38 +120,32 @@ def check_goal(goal, where: str = "goal") -> dict:
         for name, v in targets.items():
             if not isinstance(name, str) or not name:
                 raise ValueError(f"{where}.targets: key {show(name)} is not a joint name")
-            if (isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, float, np.number))
-                    or not math.isfinite(float(v))):
-                raise ValueError(f"{where}.targets[{name!r}]: expected a finite number, "
-                                 f"got {show(v)}")
-            out["targets"][name] = float(v)
+            out["targets"][name] = finite_number(v, f"{where}.targets[{name!r}]")
     return out
 
 
-def _vec(v, n: int, what: str) -> np.ndarray:
+def _array(v, shape: tuple, what: str, expected: str) -> np.ndarray:
+    """v as a finite float array of `shape`; ValueError "<what>: expected <expected>, ..."."""
     try:
         a = np.asarray(v, float)
     except (TypeError, ValueError):
         from ._yaml import show
-        raise ValueError(f"{what}: expected {n} numbers, got {show(v)}") from None
-    if a.shape != (n,):
-        raise ValueError(f"{what}: expected {n} numbers, got shape {a.shape}")
+        raise ValueError(f"{what}: expected {expected}, got {show(v)}") from None
+    if a.shape != shape:
+        raise ValueError(f"{what}: expected {expected.replace(' of numbers', '')}, got shape "
+                         f"{a.shape}")
     if not np.all(np.isfinite(a)):
-        raise ValueError(f"{what}: expected finite numbers, got {a.tolist()}")
+        raise ValueError(f"{what}: expected finite numbers, got {a.tolist()}" if a.ndim == 1
+                         else f"{what}: not finite")
     return a
+
+
+def _vec(v, n: int, what: str) -> np.ndarray:
+    return _array(v, (n,), what, f"{n} numbers")
 
 
 def _matrix(M, n: int, what: str) -> np.ndarray:
-    try:
-        a = np.asarray(M, float)
-    except (TypeError, ValueError):
-        from ._yaml import show
-        raise ValueError(f"{what}: expected a {n}x{n} matrix of numbers, got {show(M)}") from None
-    if a.shape != (n, n):
-        raise ValueError(f"{what}: expected a {n}x{n} matrix, got shape {a.shape}")
-    if not np.all(np.isfinite(a)):
-        raise ValueError(f"{what}: not finite")
-    return a
+    return _array(M, (n, n), what, f"a {n}x{n} matrix of numbers")
 
 
 def _rotation(R, what: str, tol: float = 1e-6) -> np.ndarray:

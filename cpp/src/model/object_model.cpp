@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "pivotplan/common/error.hpp"
 
@@ -11,12 +10,6 @@ namespace pivotplan {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string num(double v) {  // 1e+308 rather than std::to_string's 309 digits
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
 
 // The shape's own axis-aligned box in S (edge lengths [m]); NaN for a mesh.
 Eigen::Vector3d ownBox(const Shape& s) noexcept {
@@ -45,7 +38,8 @@ void ObjectModel::validate(const std::string& what) const {
   };
   auto within = [&](double v, double lo, double hi, const char* field, const char* unit) {
     if (!(v >= lo && v <= hi))
-      fail(field, "must be in [" + num(lo) + ", " + num(hi) + "] " + unit + ", got " + num(v));
+      fail(field, "must be in [" + formatNumber(lo) + ", " + formatNumber(hi) + "] " + unit +
+                      ", got " + formatNumber(v));
   };
   // A physical range: the simulator's dynamics divide by the mass (1e-300 kg overflows) and
   // multiply by it (1e308 kg overflows).
@@ -54,8 +48,9 @@ void ObjectModel::validate(const std::string& what) const {
   if (!std::isnan(inertia)) within(inertia, 0.0, kMaxInertia, "inertia", "kg m^2");
   auto bounded = [&](const Eigen::Vector3d& p, const char* field) {
     if (!(p.cwiseAbs().maxCoeff() <= kMaxCoordinate))
-      fail(field, "components must be within +-" + num(kMaxCoordinate) + " m, got [" + num(p.x()) +
-                      ", " + num(p.y()) + ", " + num(p.z()) + "]");
+      fail(field, "components must be within +-" + formatNumber(kMaxCoordinate) + " m, got [" +
+                      formatNumber(p.x()) + ", " + formatNumber(p.y()) + ", " +
+                      formatNumber(p.z()) + "]");
   };
   if (!p_OCog.allFinite()) fail("p_OCog", "not finite");
   bounded(p_OCog, "p_OCog");
@@ -67,8 +62,8 @@ void ObjectModel::validate(const std::string& what) const {
     fail("X_OS", "not a rigid transform (orthonormal rotation)");
   shape.validate(where + "shape");
   if (!(mu > 0.0 && mu <= kMaxMu))
-    fail("mu",
-         "must be in (0, " + num(kMaxMu) + "] (the nominal pad/object friction), got " + num(mu));
+    fail("mu", "must be in (0, " + formatNumber(kMaxMu) +
+                   "] (the nominal pad/object friction), got " + formatNumber(mu));
 }
 
 Eigen::Vector3d ObjectModel::extent() const noexcept {

@@ -1,7 +1,6 @@
 #include "pivotplan/model/shape.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "pivotplan/common/error.hpp"
 
@@ -63,19 +62,11 @@ double Shape::bounding_radius() const {
   return 0.0;
 }
 
-namespace {
-std::string num(double v) {  // 1e+308 rather than std::to_string's 309 digits
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-}  // namespace
-
 void validatePosition(const Eigen::Vector3d& p, const std::string& what, const char* field) {
   for (int i = 0; i < 3; ++i)
     if (!(std::abs(p[i]) <= kMaxCoordinate))
       throw InputError(what + ": " + field + " " + "xyz"[i] + " must be finite and within +-" +
-                       num(kMaxCoordinate) + " m (got " + num(p[i]) + ")");
+                       formatNumber(kMaxCoordinate) + " m (got " + formatNumber(p[i]) + ")");
 }
 
 void Shape::validate(const std::string& what) const {
@@ -85,12 +76,13 @@ void Shape::validate(const std::string& what) const {
                        " must be positive and finite (got " + std::to_string(v) + ")");
     if (v > kMaxCoordinate)
       throw InputError(what + ": " + to_string(type) + " " + field + " must be at most " +
-                       num(kMaxCoordinate) + " m (got " + num(v) + ")");
+                       formatNumber(kMaxCoordinate) + " m (got " + formatNumber(v) + ")");
   };
   auto scaleOk = [&](double v, const char* field) {
     if (!(v >= kMinMeshScale && v <= kMaxMeshScale))
       throw InputError(what + ": mesh " + field + " must be positive and finite, in [" +
-                       num(kMinMeshScale) + ", " + num(kMaxMeshScale) + "] (got " + num(v) + ")");
+                       formatNumber(kMinMeshScale) + ", " + formatNumber(kMaxMeshScale) +
+                       "] (got " + formatNumber(v) + ")");
   };
   switch (type) {
     case Type::Box:

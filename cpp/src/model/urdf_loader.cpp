@@ -72,12 +72,6 @@ std::string captured(F&& f) {
 
 std::string suffix(const std::string& log) { return log.empty() ? "" : ": " + log; }
 
-std::string num(double v) {  // 1e+308 rather than std::to_string's 309 digits
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
-
 // Bounds of the largest component of a joint <axis xyz>: a direction, normalized here; outside
 // them the numbers are a typo (and squaring them would overflow or underflow).
 constexpr double kMinAxisComponent = 1e-6, kMaxAxisComponent = 1e6;
@@ -219,8 +213,8 @@ JointInfo chainJoint(const urdf::Joint& j, const std::string& where, bool has_ra
     if (info.type == JointType::Prismatic &&
         !(std::abs(info.lower) <= kMaxCoordinate && std::abs(info.upper) <= kMaxCoordinate))
       throw InputError(jwhere + ": <limit> lower and upper of a prismatic joint must be within +-" +
-                       num(kMaxCoordinate) + " m (got [" + num(info.lower) + ", " +
-                       num(info.upper) + "])");
+                       formatNumber(kMaxCoordinate) + " m (got [" + formatNumber(info.lower) +
+                       ", " + formatNumber(info.upper) + "])");
   }
   if (!j.limits || !(j.limits->velocity > 0.0) || !std::isfinite(j.limits->velocity))
     throw InputError(jwhere + ": <limit velocity> must be positive");
@@ -302,11 +296,12 @@ Body UrdfBuilder::makeBody(const urdf::Link& link, int parent) {
     // overflows (normalized() then gives zero) and that of 1e-300 0 0 underflows.
     const double largest = axis.cwiseAbs().maxCoeff();
     if (!(largest >= kMinAxisComponent && largest <= kMaxAxisComponent))
-      throw InputError(jwhere + ": <axis xyz> [" + num(axis.x()) + " " + num(axis.y()) + " " +
-                       num(axis.z()) +
+      throw InputError(jwhere + ": <axis xyz> [" + formatNumber(axis.x()) + " " +
+                       formatNumber(axis.y()) + " " + formatNumber(axis.z()) +
                        "] is not a direction: zero, non-finite, or its largest component "
                        "outside [" +
-                       num(kMinAxisComponent) + ", " + num(kMaxAxisComponent) + "] in magnitude");
+                       formatNumber(kMinAxisComponent) + ", " + formatNumber(kMaxAxisComponent) +
+                       "] in magnitude");
     b.axis_J = (axis / largest).normalized();
   }
   const auto it = dof_of_link.find(link.name);
@@ -498,14 +493,16 @@ void UrdfBuilder::checkOptions() {
     if (!j->limits || facts.joints_without_range.count(fj))
       throw InputError(fwhere + ": <limit> needs both lower and upper");
     const double lo = j->limits->lower, hi = j->limits->upper;
-    if (!(lo <= hi)) throw InputError(fwhere + ": limit lower " + num(lo) + " > upper " + num(hi));
+    if (!(lo <= hi))
+      throw InputError(fwhere + ": limit lower " + formatNumber(lo) + " > upper " +
+                       formatNumber(hi));
     constexpr double kTol = 1e-9;  // [m]: "0.055" for half of "0.11"
     if (!(lo <= kTol && hi >= half - kTol))
-      throw InputError(
-          fwhere + ": its limits [" + num(lo) + ", " + num(hi) +
-          "] m do not hold the finger positions [0, " + num(half) +
-          "] m (half of ModelOptions.max_gripper_opening = " + num(options.max_gripper_opening) +
-          " m; pivotplan sets each finger to half the opening)");
+      throw InputError(fwhere + ": its limits [" + formatNumber(lo) + ", " + formatNumber(hi) +
+                       "] m do not hold the finger positions [0, " + formatNumber(half) +
+                       "] m (half of ModelOptions.max_gripper_opening = " +
+                       formatNumber(options.max_gripper_opening) +
+                       " m; pivotplan sets each finger to half the opening)");
   }
   for (const std::string& bj : options.base_joints) {
     bool found = false;
@@ -563,7 +560,8 @@ void UrdfBuilder::checkMimics() {
     const bool same =
         self == master && m.offset == 0.0 && (self == Role::Zero || m.multiplier == 1.0);
     if (!same)
-      throw InputError(jwhere + " (multiplier " + num(m.multiplier) + ", offset " + num(m.offset) +
+      throw InputError(jwhere + " (multiplier " + formatNumber(m.multiplier) + ", offset " +
+                       formatNumber(m.offset) +
                        "): mimic joints are not supported (pivotplan freezes finger joints at "
                        "half the opening and other joints off the chain at 0; only a finger "
                        "following a finger with multiplier 1 and offset 0, or a frozen joint "

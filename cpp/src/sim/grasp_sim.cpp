@@ -34,12 +34,10 @@ GraspSim::GraspSim(const GraspSimParams& p, const ObjectModel& o, const GripperM
   auto req = [](bool ok, const std::string& f, double v) {
     if (!ok) throw InputError(f + ": out of range, got " + std::to_string(v));
   };
-  o.validate("GraspSim: object");  // mass, mu, inertia in their physical ranges, ...
-  req(o.mass > 0 && std::isfinite(o.mass), "ObjectModel.mass (must be > 0)", o.mass);
+  o.validate("GraspSim: object");  // mass, mu, inertia, p_OCog in their physical ranges, ...
   req(o.inertiaCog() >= 0 && std::isfinite(o.inertiaCog()), "ObjectModel.inertia (must be >= 0)",
       o.inertiaCog());
   req(o.width > 0 && std::isfinite(o.width), "ObjectModel.width (must be > 0)", o.width);
-  if (!o.p_OCog.allFinite()) throw InputError("ObjectModel.p_OCog: not finite");
   if (!o.faceLo().allFinite() || !o.faceHi().allFinite() || !(o.faceLo().array() <= 0).all() ||
       !(o.faceHi().array() >= 0).all())
     throw InputError(

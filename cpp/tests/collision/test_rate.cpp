@@ -33,97 +33,115 @@ RobotModel robotWithObject() {
 }
 }  // namespace
 
-TEST(DistanceRate, MatchesFiniteDifferencesOnDefaultRobot) {
-  const RobotModel model = robotWithObject();
-  KinematicsData data(model);
-  CollisionWorld world(model);
-  // A shelf-like scene around the arm's workspace in front of the base.
-  world.addEnvironmentObject("floor", Shape::box(4, 4, 0.02), pose(Vector3d(0, 0, -0.01)));
-  world.addEnvironmentObject("board", Shape::box(0.5, 1.0, 0.03), pose(Vector3d(0.9, 0, 0.9)));
-  world.addEnvironmentObject("wall", Shape::box(0.03, 1.0, 1.4), pose(Vector3d(1.2, 0, 0.7)));
-  world.addEnvironmentObject("post", Shape::cylinder(0.04, 1.2),
-                             pose(Vector3d(0.8, 0.45, 0.6), rot(0.3, Vector3d::UnitX())));
+// The robot with an object in a shelf-like scene around the arm's workspace, and the limit.
+struct RateRig {
+  RobotModel model = robotWithObject();
+  KinematicsData data{model};
+  CollisionWorld world{model};
+  CollisionLimitOptions options{};
+  CollisionLimit limit{model, options};
+  static constexpr double kH = 5e-4;   // GJK distances carry ~1e-7 m noise (cylinders): FD above
+  static constexpr double kDt = 0.05;  // step length [s] of the damper bound
+  RateRig() {
+    world.addEnvironmentObject("floor", Shape::box(4, 4, 0.02), pose(Vector3d(0, 0, -0.01)));
+    world.addEnvironmentObject("board", Shape::box(0.5, 1.0, 0.03), pose(Vector3d(0.9, 0, 0.9)));
+    world.addEnvironmentObject("wall", Shape::box(0.03, 1.0, 1.4), pose(Vector3d(1.2, 0, 0.7)));
+    world.addEnvironmentObject("post", Shape::cylinder(0.04, 1.2),
+                               pose(Vector3d(0.8, 0.45, 0.6), rot(0.3, Vector3d::UnitX())));
+  }
+};
 
+enum class PairOutcome { Checked, NoRow, Kink };
+
+// Pair k of `pairs` (distances at q): the row CollisionLimit emits for it alone, dotted with qd,
+// against central differences of its distance along qd with the `locked` dofs held. Checks the
+// locked columns are zero and the damper bound; a kink (the closest features switch within
+// +-h: one-sided slopes disagree) is counted, not compared.
+PairOutcome checkPair(RateRig& r, const std::vector<DistancePair>& pairs, std::size_t k,
+                      const Eigen::VectorXd& q, const Eigen::VectorXd& qd,
+                      const Eigen::VectorXi& locked) {
+  const DistancePair& p = pairs[k];
+  const std::string names = r.world.geometryName(p.a) + " vs " + r.world.geometryName(p.b);
+  const Eigen::VectorXd qd_free = (locked.array() == 0).cast<double>().matrix().cwiseProduct(qd);
+  auto dist = [&](double s) {
+    forwardKinematics(r.model, r.data, q + s * qd_free);
+    r.world.update(r.data);
+    return r.world.pairDistance(p.a, p.b).distance;
+  };
+  const double h = RateRig::kH;
+  const double d0 = dist(0.0), dp = dist(h), dm = dist(-h);
+  const double fd = (dp - dm) / (2 * h);
+  const double fwd = (dp - d0) / h, bwd = (d0 - dm) / h;
+  const double scale = std::max(0.1, std::abs(fd));  // relative, floor 0.1 m/s
+  // The planner's row, as CollisionLimit emits it for this pair alone, at q.
+  forwardKinematics(r.model, r.data, q);
+  std::vector<char> skip(pairs.size(), 1);
+  skip[k] = 0;
+  QpBuilder builder;
+  builder.reset(r.model.dof(), 1);
+  const StepContext ctx{r.model, r.data, RateRig::kDt};
+  const int added = r.limit.addRows(ctx, pairs, skip, locked, builder);
+  if (added == 0) {  // no free dof moves the pair (the base against the floor): no rate
+    EXPECT_NEAR(fd, 0.0, 1e-6) << names;
+    return PairOutcome::NoRow;
+  }
+  EXPECT_EQ(added, 1);
+  const QpProblem& qp = builder.finish();
+  const double rate = qp.A.row(0).dot(qd);
+  for (int i = 0; i < r.model.dof(); ++i)
+    if (locked[i]) EXPECT_EQ(qp.A(0, i), 0.0) << names << ": locked dof " << i;
+  // The damper bound with the nominal margin of the pair's kind (no motion began inside).
+  const bool object_env = p.body_b < 0 && p.body_a == r.model.objectBody();
+  const double margin = object_env ? r.options.object_margin : r.options.security_margin;
+  EXPECT_NEAR(qp.lbA[0], -r.options.damper_gain / RateRig::kDt * (p.distance - margin), 1e-12);
+  EXPECT_EQ(qp.ubA[0], std::numeric_limits<double>::infinity());
+  if (std::abs(fwd - bwd) > 2e-3 * scale) return PairOutcome::Kink;
+  EXPECT_NEAR(rate, fd, 1e-3 * scale)
+      << names << " d=" << p.distance << " fwd " << fwd << " bwd " << bwd;
+  return PairOutcome::Checked;
+}
+
+TEST(DistanceRate, MatchesFiniteDifferencesOnDefaultRobot) {
+  RateRig r;
+  const int n = r.model.dof();
   std::mt19937 rng(7);
   std::normal_distribution<double> normal(0.0, 1.0);
-  Eigen::VectorXd q0(model.dof());
+  Eigen::VectorXd q0(n);
   q0 << 0.1, -0.05, 0.05, 0.0, -1.2, 1.4, -1.8, -1.57, 0.0, 0.3;
-  const double h = 5e-4;   // GJK distances carry ~1e-7 m noise (cylinders): keep FD above it
-  const double dt = 0.05;  // step length [s] of the damper bound
-  const CollisionLimitOptions options{};
-  CollisionLimit limit(model, options);
   std::vector<DistancePair> pairs;
-  Eigen::Matrix<double, 3, Eigen::Dynamic> JA(3, model.dof()), JB(3, model.dof());
   int checked = 0, env_pairs = 0, self_pairs = 0, penetrating = 0, kinks = 0, no_row = 0;
   int locked_checked = 0, object_env_pairs = 0;
   for (int trial = 0; trial < 12; ++trial) {
     Eigen::VectorXd q = q0;
-    for (int i = 3; i < model.dof(); ++i) q[i] += 0.4 * normal(rng);
-    Eigen::VectorXd qd(model.dof());
-    for (int i = 0; i < model.dof(); ++i) qd[i] = normal(rng);
+    for (int i = 3; i < n; ++i) q[i] += 0.4 * normal(rng);
+    Eigen::VectorXd qd(n);
+    for (int i = 0; i < n; ++i) qd[i] = normal(rng);
     qd.normalize();
-    forwardKinematics(model, data, q);
-    world.update(data);
-    world.computeDistances(0.5, pairs);
-    for (const DistancePair& p : pairs) {
+    // Every third trial locks the base (x, y, yaw).
+    const bool lock_base = trial % 3 == 2;
+    Eigen::VectorXi locked = Eigen::VectorXi::Zero(n);
+    if (lock_base) locked.head(3).setOnes();
+    forwardKinematics(r.model, r.data, q);
+    r.world.update(r.data);
+    r.world.computeDistances(0.5, pairs);
+    for (std::size_t k = 0; k < pairs.size(); ++k) {
+      const DistancePair& p = pairs[k];
       // Separated pairs: the distance is smooth there. (Penetration depths from contacts are
       // not differentiable estimates; the planner only needs their sign and normal.)
       if (p.distance < 1e-3) {
         ++penetrating;
         continue;
       }
-      // Every third trial locks the base (x, y, yaw): the row's base columns must then be
-      // zero, so its rate is that of the motion of the other dofs.
-      const bool lock_base = trial % 3 == 2;
-      Eigen::VectorXi locked = Eigen::VectorXi::Zero(model.dof());
-      if (lock_base) locked.head(3).setOnes();
-      const Eigen::VectorXd qd_free =
-          (locked.array() == 0).cast<double>().matrix().cwiseProduct(qd);
-      // Finite differences of the pair's distance along the free motion.
-      auto dist = [&](double s) {
-        forwardKinematics(model, data, q + s * qd_free);
-        world.update(data);
-        return world.pairDistance(p.a, p.b).distance;
-      };
-      const double d0 = dist(0.0), dp = dist(h), dm = dist(-h);
-      const double fd = (dp - dm) / (2 * h);
-      const double fwd = (dp - d0) / h, bwd = (d0 - dm) / h;
-      const double scale = std::max(0.1, std::abs(fd));  // relative, floor 0.1 m/s
-      // The planner's row, as CollisionLimit emits it for this pair alone, at q.
-      forwardKinematics(model, data, q);
-      std::vector<char> skip(pairs.size(), 1);
-      skip[static_cast<std::size_t>(&p - pairs.data())] = 0;
-      QpBuilder builder;
-      builder.reset(model.dof(), 1);
-      const StepContext ctx{model, data, dt};
-      const int added = limit.addRows(ctx, pairs, skip, locked, builder);
-      if (added == 0) {  // no free dof moves the pair (the base against the floor): no rate
-        EXPECT_NEAR(fd, 0.0, 1e-6) << world.geometryName(p.a) << " vs " << world.geometryName(p.b);
-        ++no_row;
-        continue;
+      switch (checkPair(r, pairs, k, q, qd, locked)) {
+        case PairOutcome::NoRow: ++no_row; break;
+        case PairOutcome::Kink: ++kinks; break;
+        case PairOutcome::Checked:
+          ++checked;
+          (p.body_b < 0 ? env_pairs : self_pairs)++;
+          if (lock_base) ++locked_checked;
+          if (p.body_b < 0 && p.body_a == r.model.objectBody()) ++object_env_pairs;
+          break;
       }
-      ASSERT_EQ(added, 1);
-      const QpProblem& qp = builder.finish();
-      const double rate = qp.A.row(0).dot(qd);
-      if (lock_base) EXPECT_EQ(qp.A.row(0).head(3).norm(), 0.0);
-      // The damper bound with the nominal margin of the pair's kind (no motion began inside).
-      const bool object_env = p.body_b < 0 && p.body_a == model.objectBody();
-      const double margin = object_env ? options.object_margin : options.security_margin;
-      EXPECT_NEAR(qp.lbA[0], -options.damper_gain / dt * (p.distance - margin), 1e-12);
-      EXPECT_EQ(qp.ubA[0], std::numeric_limits<double>::infinity());
-      // A kink within +-h (the closest features switch): one-sided slopes differ by more
-      // than the curvature allows; no single row is exact there. Counted, not compared.
-      if (std::abs(fwd - bwd) > 2e-3 * scale) {
-        ++kinks;
-        continue;
-      }
-      EXPECT_NEAR(rate, fd, 1e-3 * scale)
-          << world.geometryName(p.a) << " vs " << world.geometryName(p.b) << " d=" << p.distance
-          << " fwd " << fwd << " bwd " << bwd;
-      ++checked;
-      (p.body_b < 0 ? env_pairs : self_pairs)++;
-      if (lock_base) ++locked_checked;
-      if (object_env) ++object_env_pairs;
     }
   }
   EXPECT_LT(kinks, checked / 10);  // ~5 % here: face-parallel boxes, GJK noise ~1e-7 m

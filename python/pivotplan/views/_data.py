@@ -10,7 +10,6 @@ body B in the world W).
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -108,99 +107,134 @@ def record_from_plan(plan) -> PlanRecord:
                       commands=commands)
 
 
+# --- reading one JSON entry: each helper names the field it refuses ------------------------
+def _need(d: dict, key: str, w: str):
+    if key not in d:
+        raise ValueError(f"{w}: missing field {key!r}")
+    return d[key]
+
+
+def _mapping(v, w: str) -> dict:
+    if not isinstance(v, dict):
+        from .._yaml import show
+        raise ValueError(f"{w}: expected an object, got {show(v)}")
+    return v
+
+
+def _typed(d: dict, key: str, w: str, kind: type, what: str, default=None):
+    v = _need(d, key, w) if default is None else d.get(key, default)
+    if not isinstance(v, kind):
+        from .._yaml import show
+        raise ValueError(f"{w}.{key}: expected {what}, got {show(v)}")
+    return v
+
+
+def _text(d: dict, key: str, w: str, default=None) -> str:
+    return _typed(d, key, w, str, "a string", default)
+
+
+def _listed(d: dict, key: str, w: str, default=None) -> list:
+    return _typed(d, key, w, list, "a list", default)
+
+
+def _joint_names(tr: dict, tw: str) -> list:
+    from .._yaml import show
+    names = _listed(tr, "joint_names", tw)
+    for i, name in enumerate(names):
+        if not isinstance(name, str) or not name:
+            raise ValueError(f"{tw}.joint_names[{i}]: expected a joint name, got {show(name)}")
+        if name in names[:i]:
+            raise ValueError(f"{tw}.joint_names[{i}]: joint {name!r} is named twice")
+    return names
+
+
+def _points(tr: dict, n: int, tw: str):
+    """t (never decreasing, >= 0), q and qd (zeros where a point has no velocities)."""
+    pts = _listed(tr, "points", tw)
+    t = np.empty(len(pts))
+    q = np.empty((len(pts), n))
+    qd = np.zeros((len(pts), n))
+    for i, p in enumerate(pts):
+        w = f"{tw}.points[{i}]"
+        _mapping(p, w)
+        t[i] = _seconds(p.get("time_from_start", 0.0), f"{w}.time_from_start")
+        if t[i] < 0 or (i and t[i] < t[i - 1]):
+            why = ("negative" if t[i] < 0 else f"before the previous point's "
+                   f"{float(t[i - 1])!r} s (times must not decrease)")
+            raise ValueError(f"{w}.time_from_start: {float(t[i])!r} s is {why}")
+        q[i] = _numbers(_need(p, "positions", w), n, f"{w}.positions")
+        if p.get("velocities"):
+            qd[i] = _numbers(p["velocities"], n, f"{w}.velocities")
+    return t, q, qd
+
+
+def _switch_events(entry: dict, where: str) -> list:
+    from .._yaml import show
+    events = []
+    for i, e in enumerate(_listed(entry, "switch_events", where, [])):
+        w = f"{where}.switch_events[{i}]"
+        _mapping(e, w)
+        mode = e.get("command", e.get("mode"))
+        if not isinstance(mode, str):
+            raise ValueError(f"{w}: expected a 'command' (or 'mode') string, got {show(mode)}")
+        events.append((_finite(_need(e, "t", w), f"{w}.t"), GP if mode in ("pivot", GP) else SA))
+    return events
+
+
+def _commands(entry: dict, where: str) -> list | None:
+    if "commands" not in entry:
+        return None
+    commands = []
+    for i, c in enumerate(_listed(entry, "commands", where)):
+        w = f"{where}.commands[{i}]"
+        _mapping(c, w)
+        commands.append({"t": _finite(_need(c, "t", w), f"{w}.t"),
+                         "command": _text(c, "command", w),
+                         "value": _finite(c.get("value", 0.0), f"{w}.value")})
+    return commands
+
+
+def _phases(tr: dict, tw: str) -> list:
+    from .._yaml import show
+    phases = []
+    for i, ph in enumerate(_listed(tr, "phases", tw, [])):
+        w = f"{tw}.phases[{i}]"
+        _mapping(ph, w)
+        _text(ph, "name", w)
+        t0 = _finite(_need(ph, "t_start", w), f"{w}.t_start")
+        t1 = _finite(_need(ph, "t_end", w), f"{w}.t_end")
+        if t1 < t0:
+            raise ValueError(f"{w}.t_end: {t1!r} s is before t_start {t0!r} s")
+        if not isinstance(ph.get("holding", False), bool):
+            raise ValueError(f"{w}.holding: expected true or false, got {show(ph['holding'])}")
+        phases.append(dict(ph))
+    return phases
+
+
 def record_from_json(entry: dict, where: str = "<json>") -> PlanRecord:
     """One entry of the trajectories JSON (write_trajectories) as a PlanRecord. `where` names
     the entry in errors (read_plans passes "<file>[<index>]"): a missing field, a value of the
     wrong type or shape, a non-finite number or times that go backwards is a ValueError naming
     the field."""
     from .._yaml import show
-
-    def need(d, key, w):
-        if key not in d:
-            raise ValueError(f"{w}: missing field {key!r}")
-        return d[key]
-
-    def mapping(v, w):
-        if not isinstance(v, dict):
-            raise ValueError(f"{w}: expected an object, got {show(v)}")
-        return v
-
-    def text(d, key, w, default=None):
-        v = need(d, key, w) if default is None else d.get(key, default)
-        if not isinstance(v, str):
-            raise ValueError(f"{w}.{key}: expected a string, got {show(v)}")
-        return v
-
-    def listed(d, key, w, default=None):
-        v = need(d, key, w) if default is None else d.get(key, default)
-        if not isinstance(v, list):
-            raise ValueError(f"{w}.{key}: expected a list, got {show(v)}")
-        return v
-
-    mapping(entry, where)
-    obj = text(entry, "object", where)
-    success = need(entry, "success", where)
+    _mapping(entry, where)
+    obj = _text(entry, "object", where)
+    success = _need(entry, "success", where)
     if not isinstance(success, bool):
         raise ValueError(f"{where}.success: expected true or false, got {show(success)}")
     tw = f"{where}.trajectory"
-    tr = mapping(need(entry, "trajectory", where), tw)
-    names = listed(tr, "joint_names", tw)
-    for i, name in enumerate(names):
-        if not isinstance(name, str) or not name:
-            raise ValueError(f"{tw}.joint_names[{i}]: expected a joint name, got {show(name)}")
-        if name in names[:i]:
-            raise ValueError(f"{tw}.joint_names[{i}]: joint {name!r} is named twice")
-    pts = listed(tr, "points", tw)
-    n = len(names)
-    t = np.empty(len(pts))
-    q = np.empty((len(pts), n))
-    qd = np.zeros((len(pts), n))
-    for i, p in enumerate(pts):
-        w = f"{tw}.points[{i}]"
-        mapping(p, w)
-        t[i] = _seconds(p.get("time_from_start", 0.0), f"{w}.time_from_start")
-        if t[i] < 0 or (i and t[i] < t[i - 1]):
-            why = ("negative" if t[i] < 0 else f"before the previous point's "
-                   f"{float(t[i - 1])!r} s (times must not decrease)")
-            raise ValueError(f"{w}.time_from_start: {float(t[i])!r} s is {why}")
-        q[i] = _numbers(need(p, "positions", w), n, f"{w}.positions")
-        if p.get("velocities"):
-            qd[i] = _numbers(p["velocities"], n, f"{w}.velocities")
-    if success and not len(pts):
+    tr = _mapping(_need(entry, "trajectory", where), tw)
+    names = _joint_names(tr, tw)
+    t, q, qd = _points(tr, len(names), tw)
+    if success and not len(t):
         raise ValueError(f"{tw}.points: a successful plan has at least one point")
-    events = []
-    for i, e in enumerate(listed(entry, "switch_events", where, [])):
-        w = f"{where}.switch_events[{i}]"
-        mapping(e, w)
-        mode = e.get("command", e.get("mode"))
-        if not isinstance(mode, str):
-            raise ValueError(f"{w}: expected a 'command' (or 'mode') string, got {show(mode)}")
-        events.append((_finite(need(e, "t", w), f"{w}.t"), GP if mode in ("pivot", GP) else SA))
-    commands = None
-    if "commands" in entry:
-        commands = []
-        for i, c in enumerate(listed(entry, "commands", where)):
-            w = f"{where}.commands[{i}]"
-            mapping(c, w)
-            commands.append({"t": _finite(need(c, "t", w), f"{w}.t"),
-                             "command": text(c, "command", w),
-                             "value": _finite(c.get("value", 0.0), f"{w}.value")})
-    phases = []
-    for i, ph in enumerate(listed(tr, "phases", tw, [])):
-        w = f"{tw}.phases[{i}]"
-        mapping(ph, w)
-        text(ph, "name", w)
-        t0, t1 = _finite(need(ph, "t_start", w), f"{w}.t_start"), _finite(need(ph, "t_end", w),
-                                                                        f"{w}.t_end")
-        if t1 < t0:
-            raise ValueError(f"{w}.t_end: {t1!r} s is before t_start {t0!r} s")
-        if not isinstance(ph.get("holding", False), bool):
-            raise ValueError(f"{w}.holding: expected true or false, got {show(ph['holding'])}")
-        phases.append(dict(ph))
+    events = _switch_events(entry, where)
+    commands = _commands(entry, where)
+    phases = _phases(tr, tw)
     return PlanRecord(object=obj, success=success,
-                      status=text(entry, "status", where, ""),
-                      reason=text(entry, "reason", where, ""),
-                      pick=text(entry, "pick", where, ""), place=text(entry, "place", where, ""),
+                      status=_text(entry, "status", where, ""),
+                      reason=_text(entry, "reason", where, ""),
+                      pick=_text(entry, "pick", where, ""), place=_text(entry, "place", where, ""),
                       start_angle=_num(entry.get("start_angle"), f"{where}.start_angle"),
                       goal_angle=_num(entry.get("goal_angle"), f"{where}.goal_angle"),
                       joint_names=list(names), t=t, q=q, qd=qd,
@@ -217,14 +251,8 @@ def as_record(plan) -> PlanRecord:
 
 def _finite(v, where: str) -> float:
     """A finite JSON number (not a bool), else a ValueError naming `where`."""
-    try:
-        x = float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else math.nan
-    except OverflowError:  # an int beyond the float range
-        x = math.nan
-    if not math.isfinite(x):
-        from .._yaml import show
-        raise ValueError(f"{where}: expected a finite number, got {show(v)}")
-    return x
+    from .._yaml import finite_number
+    return finite_number(v, where)
 
 
 def _numbers(v, n: int, where: str) -> list[float]:

@@ -1,5 +1,6 @@
 // Errors thrown at the API edge (never on the real-time path).
 #pragma once
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -11,6 +12,13 @@ class InputError : public std::invalid_argument {
  public:
   explicit InputError(const std::string& what) : std::invalid_argument(what) {}
 };
+
+/// A number for a message, as "%g" writes it: 1e+308 rather than std::to_string's 309 digits.
+inline std::string formatNumber(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
 
 /// Throws InputError("<owner>.<field>: must be <rule>, got <value>") unless `ok`: the one shape of
 /// a parameter-struct check at the API edge.
