@@ -81,7 +81,8 @@ if(PIVOTPLAN_BUILD_TESTS)
     target_link_libraries(${name} PRIVATE pivotplan_core GTest::gtest GTest::gtest_main)
     target_compile_definitions(${name} PRIVATE
       PIVOTPLAN_DATA_DIR="${PROJECT_SOURCE_DIR}/python/pivotplan/data")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    # A hang fails its test in two minutes (no test takes more than a few seconds).
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
   endfunction()
   foreach(area ${PIVOTPLAN_AREAS})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/tests/${area}/tests.cmake)

@@ -14,9 +14,14 @@ def _scene_dict():
     return yaml.safe_load(data_path("scenes/shelf.yaml").read_text())
 
 
-def test_deeply_nested_flow_collections_are_refused_naming_the_file(tmp_path):
+@pytest.mark.parametrize("n,libyaml", [(100, True), (3000, True), (100, False)])
+def test_deeply_nested_flow_collections_are_refused_naming_the_file(tmp_path, monkeypatch, n,
+                                                                     libyaml):
+    from pivotplan import _yaml
+    if not libyaml:  # PyYAML's own scanner (quadratic in the depth): the character pre-scan
+        monkeypatch.setattr(_yaml, "_SafeLoader", yaml.SafeLoader)
     path = tmp_path / "deep.yaml"
-    path.write_text("version: 1\nname: " + "[" * 3000 + "\n")
+    path.write_text("version: 1\nname: " + "[" * n + "\n")
     with pytest.raises(ValueError, match=r"deep.yaml: nested deeper than 64 levels at line 2"):
         pp.Scene.load(path)
 
@@ -31,6 +36,17 @@ def test_brackets_inside_quotes_and_comments_are_text(tmp_path):
     kb = pp.KnowledgeBase.load(path)
     assert kb["B"].description == "[" * 70
     assert kb["B"].mass == pp.KnowledgeBase.default()["B"].mass
+
+
+def test_brackets_in_block_and_plain_scalars_are_text(tmp_path):
+    # Before, the pre-scan counted a block scalar's brackets as open collections and refused.
+    text = data_path("objects.yaml").read_text()
+    text = text.replace('description: "long-life milk carton 0.5 l (coated cardboard)"',
+                        "description: |\n      " + "[" * 70 + "\n      a[b" + "{" * 70)
+    path = tmp_path / "kb.yaml"
+    path.write_text(text)
+    kb = pp.KnowledgeBase.load(path)
+    assert kb["B"].description == "[" * 70 + "\na[b" + "{" * 70 + "\n"
 
 
 @pytest.mark.parametrize("edit,needle", [
@@ -610,10 +626,27 @@ def test_an_overflowing_joint_axis_is_refused_naming_the_joint(tmp_path):
                 after='name="wrist_3_joint"')
 
 
+def test_a_model_error_names_the_config_field_or_keyword_not_the_cpp_option(tmp_path):
+    # Before, these named ModelOptions.finger_joints, a name the config file does not use.
+    urdf = tmp_path / "robot.urdf"
+    urdf.write_text(data_path("urdf/donbot.urdf").read_text())
+    twice = ["gripper_left_finger_joint", "gripper_left_finger_joint"]
+    path = tmp_path / "robot.yaml"
+    path.write_text(yaml.safe_dump({**_DONBOT_CONFIG, "urdf": "robot.urdf",
+                                    "finger_joints": twice}))
+    with pytest.raises(ValueError, match=r"robot.yaml.finger_joints lists joint "
+                                         r"'gripper_left_finger_joint' twice"):
+        pp.RobotModel.from_urdf(None, config=str(path))
+    with pytest.raises(ValueError, match=r"from_urdf.base_joints lists joint 'odom_x_joint' twice"):
+        pp.RobotModel.from_urdf(None, config=str(path), finger_joints=twice[:1],
+                                base_joints=["odom_x_joint", "odom_x_joint"])
+
+
 @pytest.mark.parametrize("old,new,overrides,needle", [
     ('name="tool0_joint"', 'name="pivot_joint"', {},
-     r"ModelOptions.pivot_joint 'pivot_joint' is the name of a joint of the URDF"),
-    ("", "", {"pivot_joint": "wrist_3_joint"}, r"pivot_joint 'wrist_3_joint' is the name"),
+     r"config.pivot_joint 'pivot_joint' is the name of a joint of the URDF"),
+    ("", "", {"pivot_joint": "wrist_3_joint"},
+     r"config.pivot_joint 'wrist_3_joint' is the name"),
 ])
 def test_a_pivot_joint_named_like_a_urdf_joint_is_refused(tmp_path, old, new, overrides, needle):
     # The trajectory named the joint twice and plans failed later.

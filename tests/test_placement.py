@@ -203,10 +203,43 @@ def test_grasp_frames_must_be_rigid_and_point_down(shelf):
     ("support_tolerance", math.nan, "support_tolerance"),
     ("q0", [[1, 2]], "q0: expected ndarray"),
     ("start_angle", "up", "start_angle: expected a number or None"),
+    # verification work grows as 1 / verify_step: 1e-11 m did not finish in 300 s
+    ("verify_step", 1e-6, r"verify_step: must be >= 1e-05 m, got 1e-06"),
 ])
 def test_request_fields_of_the_wrong_type_or_range_name_the_field(shelf, field, value, needle):
     with pytest.raises(ValueError, match=needle):
         _checked(shelf, "C", place="layer_0.60", **{field: value})
+
+
+def test_a_grasp_force_the_gripper_cannot_apply_is_refused(shelf):
+    # Before, the plan carried it and only the simulator (or the gripper) refused it.
+    from pivotplan.grasping import GripperConfig
+    ctl = GripperConfig.default().controller
+    lo, hi = ctl["min_force"], ctl["max_force"]
+    for f in (0.5 * lo, 1.01 * hi):
+        with pytest.raises(ValueError, match=rf"grasp_force {f:g} N is outside the gripper's "
+                                             rf"\[min_force, max_force\] = \[{lo:g}, {hi:g}\] N"):
+            shelf.request("C", place="layer_0.60", grasp_force=f)
+    for f in (lo, hi):
+        r, *_ = shelf.request("C", place="layer_0.60", grasp_force=f)
+        assert r.grasp_force == f
+
+
+def test_an_object_whose_cog_is_off_its_axis_is_refused_naming_p_ocog(shelf):
+    # Hanging vertical and standing upright contradict each other: E with its CoG 1 mm off z_O
+    # left the lift Stuck with "blocked by a limit or an obstacle".
+    e = pp.ObjectModel(shelf.knowledge["E"])
+    cz = float(e.p_OCog[2])
+    for dy, ok in ((0.3e-3, True), (1e-3, False), (0.02, False)):
+        e.p_OCog = np.array([0.0, dy, cz])
+        tilt = math.degrees(math.atan2(dy, abs(cz)))  # the closed form the message quotes
+        assert (tilt <= 0.5) == ok
+        if ok:
+            _checked(shelf, e, place="layer_0.60")
+        else:
+            with pytest.raises(ValueError, match=rf"object.p_OCog: the CoG is {dy * 1e3:g} mm off "
+                                                 rf"the object's z axis \({tilt:g} deg"):
+                _checked(shelf, e, place="layer_0.60")
 
 
 def test_pick_given_as_a_mapping_names_the_pick(shelf):

@@ -256,6 +256,27 @@ def free_plan(desk72):
     return plan
 
 
+def _over_acceleration(planner, traj) -> np.ndarray:
+    """Per step and joint: |velocity change| / (acceleration limit * dt), the velocities by
+    finite differences of the samples (an independent look at what the planner bounds)."""
+    lim = planner.options.limits
+    base = set(planner.model.base_joints)
+    a = np.array([lim.max_base_acceleration if n in base else lim.max_acceleration
+                  for n in traj.joint_names])
+    q, t = np.asarray(traj.q), np.asarray(traj.t)
+    v = np.diff(q, axis=0) / np.diff(t)[:, None]
+    return np.abs(np.diff(v, axis=0)) / (a * planner.options.dt)
+
+
+def test_plans_keep_the_acceleration_limits_braking_and_across_motions(desk72, free_plan):
+    # Before, a step could brake to 0 at once and each motion began from rest whatever the last
+    # one ended with: the desk plan changed the base's velocity 2.5 times faster than allowed.
+    assert free_plan.core.hard_stops == 0
+    ratio = _over_acceleration(desk72, free_plan.trajectory)
+    assert ratio.max() <= 1 + 1e-6, f"{ratio.max():.3f} x the limit"
+    assert ratio.max() > 0.9  # the limit binds: the test sees it
+
+
 @pytest.fixture(scope="module")
 def free_check(desk72, free_plan):
     return recheck(desk72, free_plan)
@@ -623,6 +644,23 @@ def test_plan_joint_goal(desk72):
     names = desk72.model.joint_names
     for j, v in goal.items():
         assert q[names.index(j)] == pytest.approx(v, abs=1e-2)
+
+
+def test_a_joint_goal_at_its_limit_is_reached_and_one_beyond_it_refused(desk72):
+    # Before, a target at the limit stopped short by the planner's position margin (Stuck) and
+    # one beyond it was planned into the same Stuck.
+    names = desk72.model.joint_names
+    j = names.index("wrist_3_joint")
+    hi = float(desk72.model.upper[j])
+    margin = desk72.options.limits.position_margin
+    q0 = desk72.q.copy()
+    q0[j] = hi - 0.2
+    res, traj, _ = desk72.plan([pp.joint_goal({"wrist_3_joint": hi})], q0=q0)
+    assert res.success, res.reason
+    assert hi - margin - 1e-3 < traj.q[-1][j] <= hi - margin + 1e-9
+    with pytest.raises(ValueError, match=rf"joint 'wrist_3_joint': target {hi + 0.3:g} is outside "
+                                         rf"its limits \[{desk72.model.lower[j]:g}, {hi:g}\]"):
+        desk72.plan([pp.joint_goal({"wrist_3_joint": hi + 0.3})], q0=q0)
 
 
 def test_plan_bad_goals_raise_value_error(desk72, start_tool):

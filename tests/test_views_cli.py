@@ -115,3 +115,17 @@ def test_experiment_grid_replays_one_page_per_cell(tmp_path):
     assert pages == sorted(["E_0_free.html", "E_pi_2_pi_2.html"])
     html = (tmp_path / "E_0_free.html").read_text()
     assert "pivotplan replay: desk_0.72 (E)" in html  # the page's title: its scene and object
+
+
+def test_view_of_an_object_only_the_file_knows(traj_file, tmp_path):
+    """A plan of an object that is not in the bundled knowledge base replays from the file's own
+    object_entry: the page has that object's body."""
+    path, _ = traj_file
+    entries = json.loads(path.read_text())
+    entries[0]["object"] = "X"
+    own = tmp_path / "own.json"
+    own.write_text(json.dumps(entries[:1]))
+    assert main(["view", str(own), "--out", str(tmp_path / "own.html")]) == 0
+    data = _page_data((tmp_path / "own.html").read_text())
+    assert [s["object"] for s in data["segments"]] == ["X"]
+    assert {b for b in data["bodies"] if b.startswith("objects/")} == {"objects/X"}

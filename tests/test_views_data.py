@@ -98,3 +98,68 @@ def test_a_plan_that_stopped_while_holding_holds_at_its_last_sample():
     held = rec.holding()
     assert held[-1] and held[rec.t == 2.0].all() and not held[rec.t < 2.0].any()
     assert not _record([]).holding()[-1]    # a complete plan ends released
+
+
+# -- the replay's object: the plan's own ---------------------------------------------------------
+@pytest.fixture(scope="module")
+def short_pack():
+    """A plan of an "E" that is not the bundled one: a 0.06 x 0.09 x 0.12 m pack (the bundled E
+    is 0.17 m high), planned standing at its pick spot; (robot, planning scene, object, plan)."""
+    import pivotplan as pp
+    from pivotplan.knowledge import KnowledgeBase, object_entry, object_from_entry
+    entry = object_entry(KnowledgeBase.default()["E"])
+    entry.update(shape={"type": "box", "size": [0.06, 0.09, 0.12]},
+                 shape_center=[0.0, 0.0, 0.035], cog=[0.0, 0.0, 0.035])
+    small = object_from_entry("E", entry, "test")
+    robot, scene = pp.RobotModel.default(), pp.Scene.builtin("desk", height=0.72)
+    scene.put(small, scene.assignments["E"][0])
+    plan = pp.Planner(robot, scene, knowledge=KnowledgeBase({"E": small}, "test")) \
+        .plan_pick_and_place("E")
+    assert plan.success
+    return robot, scene, small, plan
+
+
+def _object_drawn(rs, name):
+    g = [g for g in rs.geometries if g.body == f"objects/{name}"]
+    assert len(g) == 1
+    return g[0]
+
+
+def test_replay_draws_the_plans_own_object_not_the_bundled_one(short_pack):
+    """The replay's box is the plan's object (its size and X_OS), standing where the planning
+    scene had it (scene.put's obstacle X_WS) until the grasp, to the grasp's tolerance."""
+    import pivotplan as pp
+    from pivotplan.views import replay_scene
+    robot, scene, small, plan = short_pack
+    rs = replay_scene([plan], robot, pp.Scene.builtin("desk", height=0.72))
+    g = _object_drawn(rs, "E")
+    assert g.kind == "box"
+    np.testing.assert_allclose(g.dims, [0.06, 0.09, 0.12], rtol=0, atol=1e-12)
+    np.testing.assert_allclose(g.X_BS, small.X_OS, rtol=0, atol=1e-12)
+    X_WS = rs.poses["objects/E"][0] @ g.X_BS   # the box drawn at the first sample
+    np.testing.assert_allclose(X_WS[:3, 3], np.asarray(scene.obstacle("E").X_WS)[:3, 3],
+                               rtol=0, atol=2e-3)
+
+
+def test_replay_of_a_file_takes_its_object_entry_else_the_knowledge_base(short_pack, tmp_path):
+    """A trajectories entry's object_entry is the object drawn; an old entry without one is the
+    knowledge base's object of its name, and one of an unknown name is an error naming it."""
+    import json
+
+    import pivotplan as pp
+    from pivotplan.knowledge import KnowledgeBase
+    from pivotplan.planner import write_trajectories
+    from pivotplan.views import replay_scene
+    robot, _, small, plan = short_pack
+    write_trajectories(tmp_path / "t.json", [plan], scene="desk_0.72")
+    entry = json.loads((tmp_path / "t.json").read_text())[0]
+    desk = pp.Scene.builtin("desk", height=0.72)
+    np.testing.assert_allclose(_object_drawn(replay_scene([entry], robot, desk), "E").dims,
+                               [0.06, 0.09, 0.12], rtol=0, atol=1e-12)
+    old = {k: v for k, v in entry.items() if k != "object_entry"}
+    bundled = KnowledgeBase.default()["E"]
+    np.testing.assert_allclose(_object_drawn(replay_scene([old], robot, desk), "E").dims,
+                               list(bundled.shape.size), rtol=0, atol=1e-12)
+    with pytest.raises(ValueError, match=r"replay: plan 0 \(X\): unknown object 'X'.*"
+                                         r"no object_entry"):
+        replay_scene([dict(old, object="X")], robot, desk)

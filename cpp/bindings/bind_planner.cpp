@@ -43,7 +43,7 @@ std::shared_ptr<Task> makeGoal(const RobotModel& model, const PlannerOptions& op
       dofs.push_back(model.jointIndex(kv.first.cast<std::string>()));
       targets.push_back(kv.second.cast<double>());
     }
-    return std::make_shared<JointTask>(dofs, vec(targets));
+    return makeJointGoal(model, dofs, vec(targets), opt.limits.position_margin);
   }
   throw InputError("unknown goal kind '" + kind + "' (position, orientation, axis, joint)");
 }
@@ -179,6 +179,9 @@ void bindPickAndPlacePlan(py::module_& m) {
                     "Largest pivot angle error while held [rad].")
       .def_readonly("min_distance", &PickAndPlacePlan::min_distance,
                     "Smallest verified distance [m].")
+      .def_readonly("hard_stops", &PickAndPlacePlan::hard_stops,
+                    "Steps that braked beyond the acceleration limits (their QP was infeasible "
+                    "within them).")
       .def_readonly("motions", &PickAndPlacePlan::motions, "MotionSummary per motion.")
       .def_readonly("timings", &PickAndPlacePlan::timings, "StepTimings.")
       .def_readonly("scene_diff", &PickAndPlacePlan::scene_diff,
@@ -358,6 +361,9 @@ void bindPlannerResults(py::module_& m) {
       .def_readonly("max_verticality_error", &MotionResult::max_verticality_error,
                     "Largest pivot angle error while held [rad].")
       .def_readonly("min_distance", &MotionResult::min_distance, "Smallest distance seen [m].")
+      .def_readonly("hard_stops", &MotionResult::hard_stops,
+                    "Steps that braked beyond the acceleration limits (their QP was infeasible "
+                    "within them).")
       .def_property_readonly("success", &MotionResult::ok, "True on success.");
 
   py::class_<MotionSummary>(m, "MotionSummary", "One motion of a pick-and-place plan.")

@@ -2654,6 +2654,11 @@ class MotionResult:
         Largest goal error [m or rad].
         """
     @property
+    def hard_stops(self) -> int:
+        """
+        Steps that braked beyond the acceleration limits (their QP was infeasible within them).
+        """
+    @property
     def max_verticality_error(self) -> float:
         """
         Largest pivot angle error while held [rad].
@@ -2979,6 +2984,11 @@ class PickAndPlacePlan:
     def goal_angle_free(self) -> bool:
         """
         True if the planner chose alpha_g.
+        """
+    @property
+    def hard_stops(self) -> int:
+        """
+        Steps that braked beyond the acceleration limits (their QP was infeasible within them).
         """
     @property
     def max_verticality_error(self) -> float:

@@ -183,11 +183,37 @@ def load_yaml(path: str | Path) -> Any:
 
 
 def _check_flow_depth(text: str, path: Path, limit: int = 64) -> None:
-    """Refuse more than `limit` unclosed '[' / '{' before PyYAML scans them: its scanner is
-    quadratic in the number of open flow collections (3000 '[' took 5 s). Quoted scalars and
-    comments are skipped (a quote counts where a scalar can start)."""
+    """Refuse more than `limit` unclosed '[' / '{' before PyYAML parses them: its own scanner is
+    quadratic in the number of open flow collections (3000 '[' took 5 s). With libyaml the
+    tokens are counted (a bracket in a quoted, plain or block scalar or a comment is text);
+    without it, a character scan skips quoted scalars and comments."""
     if text.count("[") + text.count("{") <= limit:
         return
+    if _SafeLoader is yaml.SafeLoader:
+        _check_flow_depth_chars(text, path, limit)
+        return
+    opening = (yaml.FlowSequenceStartToken, yaml.FlowMappingStartToken)
+    closing = (yaml.FlowSequenceEndToken, yaml.FlowMappingEndToken)
+    depth = 0
+    try:
+        for token in yaml.scan(text, Loader=_SafeLoader):
+            if isinstance(token, opening):
+                depth += 1
+                if depth > limit:
+                    raise SchemaError(f"{path}: nested deeper than {limit} levels at line "
+                                      f"{token.start_mark.line + 1}")
+            elif isinstance(token, closing):
+                depth = max(0, depth - 1)
+    except yaml.YAMLError as exc:  # libyaml's own limit (1000 levels), else left to the load
+        mark = getattr(exc, "problem_mark", None)
+        if mark is not None and "nesting depth" in str(getattr(exc, "problem", "")):
+            raise SchemaError(f"{path}: nested deeper than {limit} levels at line "
+                              f"{mark.line + 1}") from None
+
+
+def _check_flow_depth_chars(text: str, path: Path, limit: int) -> None:
+    """_check_flow_depth without libyaml: quoted scalars and comments are skipped (a quote counts
+    where a scalar can start); a block scalar's brackets count."""
     depth, quote, comment, line, prev = 0, "", False, 1, "\n"
     for ch in text:
         if ch == "\n":

@@ -285,6 +285,7 @@ class PickAndPlacePlan:
                 "verification_time_s": c.verification_time,
                 "max_verticality_error_rad": c.max_verticality_error,
                 "min_distance_m": c.min_distance if math.isfinite(c.min_distance) else None,
+                "hard_stops": c.hard_stops,
                 "duration_s": float(self.trajectory.t[-1]) if len(self.trajectory) else 0.0,
                 "motions": self.motions, "timings": self.timings,
                 "switch_events": [_event_dict(e) for e in c.switch_events],
@@ -407,8 +408,11 @@ class Planner:
         self.knowledge = knowledge if knowledge is not None else KnowledgeBase.default()
         _check_unique_names(self.knowledge, scene)
         from .grasping import GripperConfig
-        # The force of the plans' Grasp command [N]: the bundled gripper configuration's.
-        self.grasp_force = float(GripperConfig.default().controller["grasp_force"])
+        # The force of the plans' Grasp command [N]: the bundled gripper configuration's, and
+        # the range a requested one must be in (the gripper's min_force, max_force [N]).
+        ctl = GripperConfig.default().controller
+        self.grasp_force = float(ctl["grasp_force"])
+        self.grasp_force_range = (float(ctl["min_force"]), float(ctl["max_force"]))
         acm_path = str(acm) if isinstance(acm, (str, Path)) else None
         if acm is None:
             acm, acm_path = scene.acm, scene.acm_path
@@ -472,6 +476,10 @@ class Planner:
             fields["grasp_force"] = self.grasp_force
         for k, v in fields.items():
             _assign(r, k, v)
+        lo, hi = self.grasp_force_range
+        if not lo <= r.grasp_force <= hi:
+            raise ValueError(f"plan_pick_and_place: grasp_force {r.grasp_force:g} N is outside "
+                             f"the gripper's [min_force, max_force] = [{lo:g}, {hi:g}] N")
         for name, a in (("start_angle", start_angle), ("goal_angle", goal_angle)):
             _assign(r, name, a)
             if a is not None and not math.isfinite(getattr(r, name)):

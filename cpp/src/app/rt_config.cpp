@@ -319,8 +319,7 @@ RtConfig loadRtConfig(const std::string& path) {
   } catch (const InputError& e) {
     top.fail("controller", e.what());
   }
-  if (!(c.controller.grasp_force >= c.controller.min_force &&
-        c.controller.grasp_force <= c.controller.max_force))
+  if (!c.controllerParams().forceInRange(c.controller.grasp_force))
     top.fail("controller", "controller.grasp_force must be in [min_force, max_force], got " +
                                std::to_string(c.controller.grasp_force));
   return c;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <ctime>
 
 namespace pivotplan {
@@ -224,7 +225,8 @@ void RtLoop::readSensor(int i) noexcept {
     s.cause = RtEventCode::SensorError;
     s.cause_status = static_cast<std::uint16_t>(st);
   } else {
-    ++s.silent;
+    // Saturates: a wrap (after 99 days at 500 Hz) would read as a live sensor.
+    if (s.silent < UINT32_MAX) ++s.silent;
     s.cause = RtEventCode::SensorSilent;
     s.cause_status = static_cast<std::uint16_t>(st);
     s.cause_value = s.silent;
@@ -527,8 +529,7 @@ bool RtLoop::applyCommand(GraspCommand c, double value, RtReply* reply) noexcept
   };
   if (fault_) return refuse(RtError::InFault);
   SlipController& ctrl = grasp_->controller;
-  if ((c == GraspCommand::Grasp || c == GraspCommand::Hold) &&
-      !(value >= ctrl.params().min_force && value <= ctrl.params().max_force))
+  if ((c == GraspCommand::Grasp || c == GraspCommand::Hold) && !ctrl.params().forceInRange(value))
     return refuse(RtError::ForceOutOfRange);
   if (c == GraspCommand::Open) {
     ctrl.open();

@@ -206,7 +206,7 @@ ControlOutput SlipController::step(const Wrench& w0, const Wrench& w1, double dt
 }
 
 bool SlipController::grasp(double target_force) noexcept {
-  if (!(target_force >= p_.min_force && target_force <= p_.max_force)) return false;
+  if (!p_.forceInRange(target_force)) return false;
   if (mode_ != GraspMode::Open && mode_ != GraspMode::Holding && mode_ != GraspMode::Releasing)
     return false;
   if (mode_ == GraspMode::Open) {
@@ -219,7 +219,7 @@ bool SlipController::grasp(double target_force) noexcept {
 }
 
 bool SlipController::hold(double force) noexcept {
-  if (!inContact() || !(force >= p_.min_force && force <= p_.max_force)) return false;
+  if (!inContact() || !p_.forceInRange(force)) return false;
   target_ = force;
   mode_ = GraspMode::Holding;
   return true;

@@ -6,6 +6,11 @@ namespace pivotplan {
 
 using detail::monotonicUs;
 
+namespace {
+/// Frames a read takes after its deadline before it gives up on a bus busy with other ids.
+constexpr int kFramesPastDeadline = 64;
+}  // namespace
+
 CanStream::CanStream(CanBus& bus, std::uint32_t tx_id, std::uint32_t rx_id)
     : bus_(&bus), tx_(tx_id), rx_(rx_id, 1024) {}
 
@@ -15,6 +20,7 @@ IoStatus CanStream::read(std::uint8_t* buf, std::size_t capacity, std::size_t* g
   if (!buf || capacity == 0) return IoStatus::InvalidArgument;
   const long long deadline = monotonicUs() + (timeout_us > 0 ? timeout_us : 0);
   CanFrame frame;
+  int past_deadline = 0;
   // Take every frame already waiting, then wait for more only while nothing is buffered.
   for (;;) {
     const long long left = deadline - monotonicUs();
@@ -23,6 +29,12 @@ IoStatus CanStream::read(std::uint8_t* buf, std::size_t capacity, std::size_t* g
     if (s == IoStatus::Ok) {
       rx_.push(frame);
       if (rx_.available() >= capacity) break;
+      // Frames for other ids on a busy bus must not hold the read past its deadline: once it
+      // has passed, only a bounded number more is taken (what was already waiting, mostly).
+      if (left <= 0 && ++past_deadline > kFramesPastDeadline) {
+        if (rx_.available()) break;
+        return IoStatus::Timeout;
+      }
       continue;
     }
     if (rx_.available()) break;
@@ -41,8 +53,11 @@ IoStatus CanStream::write(const std::uint8_t* buf, std::size_t size, std::size_t
   tx_.begin(buf, size);
   CanFrame frame;
   std::size_t done = 0;
+  // One deadline for the whole write, not one per frame (ByteStream's contract).
+  const long long deadline = monotonicUs() + (timeout_us > 0 ? timeout_us : 0);
   while (tx_.next(&frame)) {
-    const IoStatus s = bus_->send(frame, timeout_us);
+    const long long left = deadline - monotonicUs();
+    const IoStatus s = bus_->send(frame, static_cast<int>(left > 0 ? left : 0));
     if (s != IoStatus::Ok) {
       if (written) *written = done;
       return s;

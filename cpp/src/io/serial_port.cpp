@@ -120,8 +120,12 @@ IoStatus fdWrite(int fd, const std::uint8_t* buf, std::size_t size, std::size_t*
   std::size_t done = 0;
   if (written) *written = 0;
   if (fd < 0) return IoStatus::Closed;
+  // One deadline for the whole write (ByteStream's contract): a peer draining a little at a
+  // time must not stretch it chunk by chunk.
+  const long long deadline = detail::monotonicUs() + (timeout_us > 0 ? timeout_us : 0);
   while (done < size) {
-    const IoStatus ready = pollFd(fd, POLLOUT, timeout_us, err);
+    const long long left = std::max(0LL, deadline - detail::monotonicUs());
+    const IoStatus ready = pollFd(fd, POLLOUT, static_cast<int>(left), err);
     if (ready != IoStatus::Ok) {
       if (written) *written = done;
       return ready;
@@ -129,7 +133,11 @@ IoStatus fdWrite(int fd, const std::uint8_t* buf, std::size_t size, std::size_t*
     ssize_t n = ::send(fd, buf + done, size - done, MSG_NOSIGNAL);
     if (n < 0 && errno == ENOTSOCK) n = ::write(fd, buf + done, size - done);
     if (n < 0) {
-      if (errno == EAGAIN || errno == EINTR) continue;
+      if (errno == EAGAIN || errno == EINTR) {
+        if (detail::monotonicUs() < deadline) continue;
+        if (written) *written = done;
+        return IoStatus::Timeout;
+      }
       if (err) *err = errno;
       if (written) *written = done;
       return (errno == EIO || errno == EPIPE || errno == ECONNRESET) ? IoStatus::Closed

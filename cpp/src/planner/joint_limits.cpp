@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pivotplan {
 
@@ -16,46 +17,92 @@ void JointVelocityLimit::apply(const StepContext& ctx, Eigen::Ref<Eigen::VectorX
 }
 
 void AccelerationLimit::apply(const StepContext& ctx, const Eigen::VectorXd& qd_prev,
-                              Eigen::Ref<Eigen::VectorXd> lb,
-                              Eigen::Ref<Eigen::VectorXd> ub) const {
+                              Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub,
+                              bool allow_stop) const {
   if (qd_prev.size() != ctx.model.dof()) return;
   for (int i = 0; i < ctx.model.dof(); ++i) {
-    const double a = ctx.model.isBaseDof(i) ? max_base_acceleration : max_acceleration;
+    const double a = acceleration(ctx.model, i);
     if (!(a > 0) || !std::isfinite(a)) continue;
-    // within reach of the previous velocity, but always allowing a stop
-    lb[i] = std::max(lb[i], std::min(qd_prev[i] - a * ctx.dt, 0.0));
-    ub[i] = std::min(ub[i], std::max(qd_prev[i] + a * ctx.dt, 0.0));
+    // within reach of the previous velocity (allow_stop: and any slowing down toward 0)
+    const double lo = qd_prev[i] - a * ctx.dt, hi = qd_prev[i] + a * ctx.dt;
+    lb[i] = std::max(lb[i], allow_stop ? std::min(lo, 0.0) : lo);
+    ub[i] = std::min(ub[i], allow_stop ? std::max(hi, 0.0) : hi);
   }
 }
 
+double AccelerationLimit::acceleration(const RobotModel& model, int dof) const {
+  return model.isBaseDof(dof) ? max_base_acceleration : max_acceleration;
+}
+
+namespace {
+// The largest speed [rad/s or m/s] from which steps of dt [s], each slowing by a dt, stop
+// within `room` [rad or m]: v^2 / (2 a) + v dt / 2 = room. Exact for the steps: from
+// v = stoppingSpeed(x), one step leaves x - v dt, whose stopping speed is v - a dt.
+double stoppingSpeed(double room, double a, double dt) {
+  if (!(room > 0)) return 0.0;
+  return a * (std::sqrt(0.25 * dt * dt + 2.0 * room / a) - 0.5 * dt);
+}
+
+// The speed bound toward a limit `room` [rad or m] away that lets the joint brake at a
+// [rad/s^2 or m/s^2] at most, together with the damper gain room / dt. The damper slows by
+// gain v per step: within a from v* = a dt / gain down, reached at room r* = v* dt / gain. So
+// above r* the joint brakes at a toward v* at r* (the stopping speed of room - r* + v*^2 / 2a),
+// below it the damper alone binds.
+double brakingBound(double room, double a, double dt, double gain) {
+  if (!(a > 0) || !std::isfinite(a) || !(gain > 0)) return std::numeric_limits<double>::infinity();
+  const double v_star = a * dt / gain, r_star = v_star * dt / gain;
+  if (room <= r_star) return std::numeric_limits<double>::infinity();
+  return stoppingSpeed(room - r_star + v_star * v_star / (2.0 * a), a, dt);
+}
+}  // namespace
+
 void JointPositionLimit::apply(const StepContext& ctx, Eigen::Ref<Eigen::VectorXd> lb,
-                               Eigen::Ref<Eigen::VectorXd> ub) const {
+                               Eigen::Ref<Eigen::VectorXd> ub,
+                               const AccelerationLimit* braking) const {
   const auto& joints = ctx.model.joints();
   for (int i = 0; i < ctx.model.dof(); ++i) {
     const JointInfo& j = joints[i];
     if (!std::isfinite(j.lower)) continue;
     const double q = ctx.data.q[i];
     const double vmax = velocity_scale * j.velocity_limit;
-    double lo = std::max(lb[i], position_gain * (j.lower + position_margin - q) / ctx.dt);
-    double hi = std::min(ub[i], position_gain * (j.upper - position_margin - q) / ctx.dt);
-    if (lo > hi)  // outside the limits: move back inside, within the velocity limit
-      lo = hi = std::clamp(0.5 * (lo + hi), -vmax, vmax);
-    lb[i] = lo;
-    ub[i] = hi;
+    const double room_lo = q - (j.lower + position_margin), room_hi = j.upper - position_margin - q;
+    double dlo = -position_gain * room_lo / ctx.dt, dhi = position_gain * room_hi / ctx.dt;
+    if (braking) {  // slow enough to stop before the limit at the allowed deceleration
+      const double a = braking->acceleration(ctx.model, i);
+      dlo = std::max(dlo, -brakingBound(room_lo, a, ctx.dt, position_gain));
+      dhi = std::min(dhi, brakingBound(room_hi, a, ctx.dt, position_gain));
+    }
+    // Outside the limits the damper moves the joint back inside, at most at the velocity limit.
+    dlo = std::clamp(dlo, -vmax, vmax);
+    dhi = std::clamp(dhi, -vmax, vmax);
+    if (dlo > dhi) {  // a range narrower than the margins: its middle
+      lb[i] = ub[i] = 0.5 * (dlo + dhi);
+      continue;
+    }
+    // The damper wins where it disagrees with the other bounds: the joint brakes harder.
+    if (lb[i] > dhi) {
+      lb[i] = ub[i] = dhi;
+    } else if (ub[i] < dlo) {
+      lb[i] = ub[i] = dlo;
+    } else {
+      lb[i] = std::max(lb[i], dlo);
+      ub[i] = std::min(ub[i], dhi);
+    }
   }
 }
 
 void jointVelocityBounds(const StepContext& ctx, const JointLimitsOptions& options,
                          const Eigen::VectorXi& locked, Eigen::Ref<Eigen::VectorXd> lb,
-                         Eigen::Ref<Eigen::VectorXd> ub, const Eigen::VectorXd& qd_prev) {
+                         Eigen::Ref<Eigen::VectorXd> ub, const Eigen::VectorXd& qd_prev,
+                         bool allow_stop) {
   const double inf = std::numeric_limits<double>::infinity();
   lb.setConstant(-inf);
   ub.setConstant(inf);
   JointVelocityLimit{options.velocity_scale}.apply(ctx, lb, ub);
-  AccelerationLimit{options.max_acceleration, options.max_base_acceleration}.apply(ctx, qd_prev, lb,
-                                                                                   ub);
+  const AccelerationLimit accel{options.max_acceleration, options.max_base_acceleration};
+  accel.apply(ctx, qd_prev, lb, ub, allow_stop);
   JointPositionLimit{options.position_gain, options.position_margin, options.velocity_scale}.apply(
-      ctx, lb, ub);
+      ctx, lb, ub, qd_prev.size() == ctx.model.dof() && !allow_stop ? &accel : nullptr);
   if (locked.size() == ctx.model.dof())
     for (int i = 0; i < ctx.model.dof(); ++i)
       if (locked[i]) lb[i] = ub[i] = 0.0;

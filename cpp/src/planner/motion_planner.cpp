@@ -38,6 +38,8 @@ inline double micros(Clock::time_point a, Clock::time_point b) {
 namespace {
 // How deep an ignored pair may penetrate in the verification pass [m].
 constexpr double kIgnoredPenetration = 2e-3;
+// Most sub-samples the verification puts between two plan samples.
+constexpr int kMaxSubsteps = 10000000;
 
 // Which environment objects a motion ignores, and for which links.
 class IgnoreRule {
@@ -92,7 +94,7 @@ std::string bindingPairs(const PlanningWorkspace& ws, const std::vector<Distance
 // Per-motion scratch of the step loop (sized once per motion, reused by every step).
 struct MotionPlanner::Stepper {
   QpBuilder builder;
-  Eigen::VectorXd qd, cost;
+  Eigen::VectorXd qd, qd_prev, cost;
   Eigen::VectorXi locked;
   std::vector<char> skip;
   std::vector<CollisionRow> rows;
@@ -115,6 +117,15 @@ class SampleWriter {
     for (std::size_t i = 0; i < to_out_.size(); ++i)
       if (to_out_[i] >= 0) q_out_[to_out_[i]] = q[i];
     out_.push(t, q_out_, Eigen::VectorXd::Zero(q_out_.size()));
+  }
+  // The velocity of the step into the last sample so far, per model dof [rad/s or m/s] (0 for
+  // joints the trajectory does not have, and after a standstill): where the next motion starts.
+  void lastStepVelocity(Eigen::VectorXd& qd) const {
+    qd.setZero(static_cast<Eigen::Index>(to_out_.size()));
+    if (out_.qd.size() < 2) return;
+    const Eigen::VectorXd& v = out_.qd[out_.qd.size() - 2];
+    for (std::size_t i = 0; i < to_out_.size(); ++i)
+      if (to_out_[i] >= 0) qd[static_cast<Eigen::Index>(i)] = v[to_out_[i]];
   }
   void setLastVelocity(const Eigen::VectorXd& qd) {
     Eigen::VectorXd& last = out_.qd.back();
@@ -329,6 +340,18 @@ void addStepTimings(StepTimings& T, const Clock::time_point (&c)[5], int rows, i
   T.pairs += used_pairs;
 }
 
+// True if every joint's velocity qd [rad/s or m/s] can become 0 in one step within its
+// acceleration limit.
+bool canStopInOneStep(const StepContext& ctx, const JointLimitsOptions& o,
+                      const Eigen::VectorXd& qd) {
+  const AccelerationLimit accel{o.max_acceleration, o.max_base_acceleration};
+  for (int i = 0; i < qd.size(); ++i) {
+    const double a = accel.acceleration(ctx.model, i);
+    if (a > 0 && std::isfinite(a) && std::abs(qd[i]) > a * ctx.dt * (1 + 1e-9)) return false;
+  }
+  return true;
+}
+
 // One Euler step q += qd dt [rad or m], t += dt [s], locked dofs exactly still whatever the
 // solver's tolerance; the sample goes to the writer (its velocity is set by the next step, 0 at
 // the end).
@@ -409,6 +432,11 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
   const std::unique_ptr<AxisAlignTask> pivot_task =
       setupMotion(model, options_, motion, S.cost, S.locked, S.qd);
   SampleWriter writer(model, out);
+  // The motion goes on from the velocity the trajectory has reached (the acceleration limit
+  // holds across motions); locked dofs are still.
+  writer.lastStepVelocity(S.qd);
+  for (int i = 0; i < n; ++i)
+    if (S.locked[i]) S.qd[i] = 0.0;
   S.ignore.emplace(ws, motion);
   const StepContext ctx{model, ws.data(), options_.dt};
   const bool held = model.hasObject();
@@ -430,7 +458,9 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     const double err = goalError(motion, ctx, &all_reached);
     result.final_error = err;
     result.steps = step;
-    if (all_reached) return result;
+    // Done when the goals are reached and the joints can stop within one step's deceleration
+    // (the motion ends at rest: its last velocity is 0).
+    if (all_reached && canStopInOneStep(ctx, options_.limits, S.qd)) return result;
     if (step == options_.max_steps) {
       result.reason = motion.name + ": goal not reached in " + std::to_string(step) +
                       " steps (error " + std::to_string(err) + ")";
@@ -447,7 +477,17 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     int used = 0;
     QpProblem& problem = buildStep(motion, pivot_task.get(), ctx, pairs, collision, &used);
     c[3] = Clock::now();
-    const QpInfo info = solver_->solve(problem, S.qd, step > 0);
+    S.qd_prev = S.qd;
+    QpInfo info = solver_->solve(problem, S.qd, step > 0);
+    if (info.status == QpStatus::Infeasible) {
+      // An obstacle demanding a harder stop than the acceleration limit allows: this step may
+      // slow any joint down toward 0 at once (a stop stays feasible), and it is counted.
+      jointVelocityBounds(ctx, options_.limits, Eigen::VectorXi(), problem.lb, problem.ub,
+                          S.qd_prev, /*allow_stop=*/true);
+      S.qd = S.qd_prev;
+      info = solver_->solve(problem, S.qd, false);
+      if (info.status == QpStatus::Solved) ++result.hard_stops;
+    }
     c[4] = Clock::now();
     addStepTimings(timings_, c, problem.numRows(), used);
     if (info.status != QpStatus::Solved) {
@@ -605,7 +645,10 @@ class Verifier {
       worst = std::max(worst, m);
     }
     if (!all && open_.empty()) return true;
-    const int sub = std::max(1, static_cast<int>(std::ceil((all ? most : worst) / max_step_)));
+    // In double before the conversion: a tiny max_step_ must not overflow the int (undefined,
+    // INT_MIN on x86: no sub-sampling at all). The request bounds verify_step from below.
+    const double wanted = std::ceil((all ? most : worst) / max_step_);
+    const int sub = wanted >= kMaxSubsteps ? kMaxSubsteps : std::max(1, static_cast<int>(wanted));
     for (int s = 1; s < sub; ++s) {
       const double u = static_cast<double>(s) / sub;
       const Eigen::VectorXd q = (1 - u) * q0 + u * q1;

@@ -60,6 +60,20 @@ void validateRequest(const PickAndPlaceRequest& r, int robot_dof) {
   need(r.object.p_OCog.norm() > 1e-6 && r.object.p_OCog.allFinite(),
        "object.p_OCog: the CoG coincides with the grasp point (the pivot constraint has no "
        "direction) or is not finite");
+  if (r.object.p_OCog.allFinite()) {
+    // Hanging vertical (the pivot constraint) and standing upright at the pick and place (the
+    // orientation goals on O) agree only while the CoG lies on z_O: 1 mm off on E (0.95 deg)
+    // already left the lift stuck, 0.5 mm (0.48 deg) planned.
+    const Eigen::Vector3d& c = r.object.p_OCog;
+    const double off = std::hypot(c.x(), c.y()), tilt = std::atan2(off, std::abs(c.z()));
+    need(tilt <= kMaxCogTilt,
+         "object.p_OCog: the CoG is " + formatNumber(off * 1e3) + " mm off the object's z axis (" +
+             formatNumber(tilt * 180.0 / M_PI) +
+             " deg from it seen from the grasp point); "
+             "hanging vertical, the object could not stand upright at the pick and the place. "
+             "Plannable: within " +
+             formatNumber(kMaxCogTilt * 180.0 / M_PI) + " deg");
+  }
   need(r.q0.size() == 0 || (r.q0.size() == robot_dof && r.q0.allFinite()),
        "q0: must be empty or have " + std::to_string(robot_dof) + " finite entries");
   const std::pair<const char*, double> positive[] = {{"pregrasp_distance", r.pregrasp_distance},
@@ -70,6 +84,10 @@ void validateRequest(const PickAndPlaceRequest& r, int robot_dof) {
                                                      {"grasp_force", r.grasp_force}};
   for (const auto& [name, v] : positive)
     need(v > 0 && std::isfinite(v), std::string(name) + ": must be > 0, got " + std::to_string(v));
+  // Verification work grows as 1 / verify_step: 1e-8 m took 1.7 s, 1e-11 m did not finish.
+  need(!(r.verify_step < kMinVerifyStep),
+       "verify_step: must be >= " + formatNumber(kMinVerifyStep) + " m, got " +
+           formatNumber(r.verify_step));
   need(r.lift_height >= 0 && std::isfinite(r.lift_height), "lift_height: must be >= 0");
   need(r.open_margin >= 0 && std::isfinite(r.open_margin), "open_margin: must be >= 0");
   need(r.switching.threshold >= 0 && std::isfinite(r.switching.threshold),
@@ -392,6 +410,7 @@ bool Executive::resumePivoting(const Motion& m, std::size_t first, double t_firs
     b.steps += a.steps;
     b.min_distance = std::min(a.min_distance, b.min_distance);
     b.max_verticality_error = std::max(a.max_verticality_error, b.max_verticality_error);
+    b.hard_stops += a.hard_stops;
     r = std::move(b);
     return true;
   }
@@ -414,6 +433,7 @@ bool Executive::runMotion(const PhaseSpec& spec) {
   if (held_)
     plan_.max_verticality_error = std::max(plan_.max_verticality_error, r.max_verticality_error);
   plan_.min_distance = std::min(plan_.min_distance, r.min_distance);
+  plan_.hard_stops += r.hard_stops;
   if (!r.ok()) return fail(r.status, r.reason);
   if (!verifyMotion(m, first, r)) return false;
   q_ = q;

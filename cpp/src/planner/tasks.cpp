@@ -4,9 +4,11 @@
 #include "pivotplan/planner/pivot_task.hpp"
 #include "pivotplan/planner/position_task.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "pivotplan/common/error.hpp"
+#include "pivotplan/model/robot_model.hpp"
 
 namespace pivotplan {
 
@@ -139,6 +141,28 @@ void JointTask::compute(const StepContext& ctx, Eigen::Ref<Eigen::MatrixXd> J,
     const double e = targets_[i] - ctx.data.q[dofs_[i]];
     v[i] = std::clamp(gain_ * e, -max_velocity_, max_velocity_);
   }
+}
+
+std::shared_ptr<JointTask> makeJointGoal(const RobotModel& model, const std::vector<int>& dofs,
+                                         const Eigen::VectorXd& targets, double margin) {
+  if (static_cast<Eigen::Index>(dofs.size()) != targets.size())
+    throw InputError("joint goal: dofs and targets differ in length");
+  Eigen::VectorXd reachable = targets;
+  for (std::size_t i = 0; i < dofs.size(); ++i) {
+    if (dofs[i] < 0 || dofs[i] >= model.dof()) throw InputError("joint goal: dof out of range");
+    const JointInfo& j = model.joints()[dofs[i]];
+    const double x = targets[static_cast<Eigen::Index>(i)];
+    if (!std::isfinite(x))
+      throw InputError("joint goal: joint '" + j.name + "': target is not finite");
+    if (!std::isfinite(j.lower) && !std::isfinite(j.upper)) continue;  // continuous
+    if (x < j.lower || x > j.upper)
+      throw InputError("joint goal: joint '" + j.name + "': target " + formatNumber(x) +
+                       " is outside its limits [" + formatNumber(j.lower) + ", " +
+                       formatNumber(j.upper) + "]");
+    const double lo = j.lower + margin, hi = j.upper - margin;
+    reachable[static_cast<Eigen::Index>(i)] = lo <= hi ? std::clamp(x, lo, hi) : 0.5 * (lo + hi);
+  }
+  return std::make_shared<JointTask>(dofs, reachable);
 }
 
 double JointTask::error(const StepContext& ctx) const {

@@ -418,7 +418,7 @@ GraspSimLog GraspSim::runLoop(SlipController& ctrl, const ToolMotion& motion,
         "GraspSim.run: events[" + std::to_string(i) + "] (" + toString(e.command) + ")";
     if (!std::isfinite(e.t)) throw InputError(name + ".t: not finite");
     if ((e.command == GraspCommand::Grasp || e.command == GraspCommand::Hold) &&
-        !(e.value >= cp.min_force && e.value <= cp.max_force))
+        !cp.forceInRange(e.value))
       throw InputError(name + ".value: must be in the controller's [min_force, max_force] = [" +
                        std::to_string(cp.min_force) + ", " + std::to_string(cp.max_force) +
                        "] N, got " + std::to_string(e.value));

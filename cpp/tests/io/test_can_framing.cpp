@@ -4,6 +4,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
+#include <thread>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -94,6 +96,84 @@ TEST(CanStream, BytesCrossAnInMemoryBus) {
   EXPECT_EQ(b.read(got.data(), 1, &k, 0), IoStatus::Timeout);
   bus_a.close();
   EXPECT_EQ(a.write(msg.data(), 1, &n, 0), IoStatus::Closed);
+}
+
+/// A bus flooded with frames for another id: every receive returns one at once.
+class FloodedBus final : public CanBus {
+ public:
+  IoStatus send(const CanFrame&, int) noexcept override { return IoStatus::Ok; }
+  IoStatus receive(CanFrame* frame, int) noexcept override {
+    *frame = CanFrame{};
+    frame->id = 0x555;
+    frame->dlc = 8;
+    ++received;
+    return IoStatus::Ok;
+  }
+  bool isOpen() const noexcept override { return true; }
+  void close() noexcept override {}
+  long received = 0;
+};
+
+TEST(CanStream, AReadOnABusBusyWithOtherIdsEndsAtItsDeadline) {
+  // Before, a read only looked at its deadline after a receive failed, so a bus that never went
+  // quiet held it forever.
+  FloodedBus bus;
+  CanStream s(bus, 0x100, 0x101);
+  std::uint8_t buf[8];
+  std::size_t got = 99;
+  EXPECT_EQ(s.read(buf, sizeof buf, &got, 2000), IoStatus::Timeout);
+  EXPECT_EQ(got, 0u);
+  EXPECT_GT(bus.received, 0);
+}
+
+TEST(CanStream, APollStillTakesAFrameQueuedBehindOthers) {
+  CanFrameQueue in(64), out(64);
+  MemoryCanBus bus(out, in);
+  CanFrame other;
+  other.id = 0x555;
+  other.dlc = 8;
+  for (int i = 0; i < 10; ++i) ASSERT_TRUE(in.push(other));
+  CanFrame mine;
+  mine.id = 0x101;
+  mine.dlc = 2;
+  mine.data[0] = 0xAB;
+  mine.data[1] = 0xCD;
+  ASSERT_TRUE(in.push(mine));
+  CanStream s(bus, 0x100, 0x101);
+  std::uint8_t buf[8];
+  std::size_t got = 0;
+  ASSERT_EQ(s.read(buf, sizeof buf, &got, 0), IoStatus::Ok);
+  ASSERT_EQ(got, 2u);
+  EXPECT_EQ(buf[0], 0xAB);
+  EXPECT_EQ(buf[1], 0xCD);
+}
+
+/// A bus that takes 20 ms per frame; a send given less time than that times out.
+class SlowBus final : public CanBus {
+ public:
+  IoStatus send(const CanFrame&, int timeout_us) noexcept override {
+    if (timeout_us < kFrameUs) {
+      std::this_thread::sleep_for(std::chrono::microseconds(timeout_us));
+      return IoStatus::Timeout;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(kFrameUs));
+    return IoStatus::Ok;
+  }
+  IoStatus receive(CanFrame*, int) noexcept override { return IoStatus::Timeout; }
+  bool isOpen() const noexcept override { return true; }
+  void close() noexcept override {}
+  static constexpr int kFrameUs = 20000;
+};
+
+TEST(CanStream, AWriteHasOneDeadlineNotOnePerFrame) {
+  // Ten frames at 20 ms each, 50 ms given: with a deadline per frame all ten went out (200 ms).
+  SlowBus bus;
+  CanStream s(bus, 0x100, 0x101);
+  std::uint8_t msg[80] = {};
+  std::size_t written = 0;
+  EXPECT_EQ(s.write(msg, sizeof msg, &written, 50000), IoStatus::Timeout);
+  EXPECT_LT(written, sizeof msg);
+  EXPECT_EQ(written % 8, 0u);
 }
 
 TEST(SocketCan, OpeningOnThisKernelIsAClearStatus) {

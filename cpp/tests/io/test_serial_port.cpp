@@ -2,10 +2,17 @@
 // a read with nothing to read times out, closing the master reads as Closed.
 #include <fcntl.h>
 #include <pty.h>
+#include <sys/socket.h>
 #include <unistd.h>
+
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
+#include "pivotplan/io/fd_stream.hpp"
 #include "pivotplan/io/serial_port.hpp"
 
 namespace pivotplan {
@@ -38,6 +45,38 @@ TEST(SerialPort, RoundTripOverPty) {
   EXPECT_EQ(got, 0u);
   ::close(master);
   EXPECT_EQ(port.read(buf, sizeof buf, &got, 100000), IoStatus::Closed);
+}
+
+TEST(FdStream, AWriteHasOneDeadlineNotOnePerChunk) {
+  // The peer drains 512 bytes every 2 ms for up to 5 s. A 4 MB write given 100 ms must give up
+  // after about 100 ms; with a deadline per chunk it went on as long as the peer kept reading.
+  int sv[2];
+  ASSERT_EQ(::socketpair(AF_UNIX, SOCK_STREAM, 0, sv), 0);
+  const int small = 4096;
+  ::setsockopt(sv[0], SOL_SOCKET, SO_SNDBUF, &small, sizeof small);
+  FdStream stream;
+  stream.adopt(sv[0]);
+  std::atomic<bool> stop{false}, reader_done{false};
+  std::thread reader([&] {
+    std::vector<std::uint8_t> buf(512);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (!stop && std::chrono::steady_clock::now() < end) {
+      (void)::read(sv[1], buf.data(), buf.size());
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    reader_done = true;
+  });
+  std::vector<std::uint8_t> msg(4 << 20, 0x5A);
+  std::size_t written = 0;
+  const IoStatus s = stream.write(msg.data(), msg.size(), &written, 100000);
+  const bool peer_still_reading = !reader_done;
+  stop = true;
+  stream.close();  // a reader blocked on an empty socket sees the end
+  reader.join();
+  ::close(sv[1]);
+  EXPECT_EQ(s, IoStatus::Timeout);
+  EXPECT_LT(written, msg.size());
+  EXPECT_TRUE(peer_still_reading);
 }
 
 TEST(SerialPort, RefusesUnknownRateAndMissingDevice) {

@@ -62,6 +62,13 @@ def _cell(planner, obj, a_s, a_g, baseline: bool, plans: dict | None = None) -> 
     return cell
 
 
+def grid_scene(scene_name: str, height: float):
+    """The grid's world before its objects stand in it: the desk of `height` [m] or the shelf."""
+    import pivotplan as pp
+    return pp.Scene.builtin(scene_name, height=height) if scene_name == "desk" \
+        else pp.Scene.builtin("shelf")
+
+
 def run_grid(scene_name: str, height: float, objects: list[str], solver: str = "",
              baseline: bool = True, stream=None, plans: dict | None = None) -> dict:
     """The grid for each object. Progress (with an ETA) on a terminal; Ctrl-C stops and the
@@ -71,8 +78,7 @@ def run_grid(scene_name: str, height: float, objects: list[str], solver: str = "
     from pivotplan._progress import run_sweep
 
     robot = pp.RobotModel.default()
-    scene = pp.Scene.builtin(scene_name, height=height) if scene_name == "desk" \
-        else pp.Scene.builtin("shelf")
+    scene = grid_scene(scene_name, height)
     options = pp.PlannerOptions()
     options.solver = solver
     out = {"scene": scene.name, "objects": {}, "angles": [angle_label(a) for a in ANGLES]}
@@ -174,20 +180,36 @@ def run(args: argparse.Namespace) -> int:
         for fig in grid_figures(result, out_dir, tag):
             print("figure: " + ", ".join(str(f) for f in fig.files))
     if plans:
-        _write_replays(plans, scene_name, args.height, out_dir / "replay")
+        _write_replays(plans, scene_name, args.height, out_dir / "replay", objects)
     return 130 if result["interrupted"] else 0
 
 
-def _write_replays(plans: dict, scene_name: str, height: float, folder: Path) -> None:
-    """One self-contained HTML replay per cell, in the world the grid planned in."""
+def _write_replays(plans: dict, scene_name: str, height: float, folder: Path,
+                   objects: list[str] | None = None) -> None:
+    """One self-contained HTML replay per cell, in the world the grid planned in: the grid's
+    objects (default: those of `plans`) stand at their pick spots as in run_grid, but the
+    cell's own object, which the replay draws as it moves."""
     import pivotplan as pp
     from pivotplan.views import write_replay
     robot = pp.RobotModel.default()
-    scene = pp.Scene.builtin(scene_name, height=height) if scene_name == "desk" \
-        else pp.Scene.builtin("shelf")
+    world = grid_scene(scene_name, height)
+    own = {obj: plan.object_info for (obj, _, _), plan in plans.items()}
+    kb = None
+    for obj in objects if objects is not None else list(own):
+        if obj not in world.assignments:
+            continue
+        if obj not in own:  # no cell of it finished: the planner's (bundled) object
+            kb = kb or pp.KnowledgeBase.default()
+            own[obj] = kb[obj]
+        world.put(own[obj], world.assignments[obj][0])
+    written = 0
     for (obj, a_s, a_g), plan in plans.items():
         if len(plan.trajectory) == 0:
             continue
+        scene = world.copy()
+        if scene.world.has_obstacle(obj):
+            scene.remove(obj)
         name = f"{obj}_{a_s}_{a_g}".replace("/", "_")
         write_replay(folder / f"{name}.html", [plan], robot, scene)
-    print(f"replays: {len(plans)} files under {folder}")
+        written += 1
+    print(f"replays: {written} files under {folder}")

@@ -23,22 +23,32 @@ def add_arguments(parser) -> None:
     parser.add_argument("--seed", type=integer(0), default=1)
 
 
-def estimate_mu(obj, cfg, seed=1, hold_force=None):
-    """Returns (mu_est, log). The grasp force (sum over the pads) is held at hold_force [N]
-    (default 3 m g: the object sticks at rest for mu >= 1/3); the tangential load grows until
-    the object breaks away. The Coulomb (kinetic) mu is the pad ratio ft / fn just after the
-    break: where the ratio drops from its static peak (the pads' stiction; or, without one, where
-    the simulator's slide passes 0.2 mm, which with elastic pads includes their shear), a line
-    through the next 8 samples (16 ms at 500 Hz) is evaluated at the break. The line takes out
-    the pads' viscous share, which grows with the sliding speed after the break."""
-    hold_force = 3.0 * obj.mass * 9.81 if hold_force is None else hold_force
+RAMP_RATE = 8.0     # [m/s^3] growth of the tool acceleration of the rubbing ramp
+RAMP_TOP = 24.0     # [m/s^2] the first ramp's top; a ramp without a breakaway doubles it
+SLIDE_SPEED = 0.01  # [m/s] the object slides on the pads (their elastic shear under the
+                    # ramp is slower than 1 mm/s)
+SLIDE_BREAK = 2e-3  # [m] gross slide (from where it began) that marks a breakaway
+FIT_SAMPLES = 8     # samples after the break the kinetic ratio is fitted on
+
+
+def breakaway_acceleration(obj, cfg, hold_force, mu) -> float:
+    """Tool acceleration [m/s^2] along +z_T at which an object of friction coefficient mu,
+    held with hold_force [N] (sum over the pads), breaks away: the load m (g + a) passes the
+    static friction static_ratio mu hold_force (gripper config's contact section)."""
+    return float(cfg.contact["static_ratio"]) * mu * hold_force / obj.mass - 9.81
+
+
+def _rubbing(obj, cfg, seed, hold_force, top):
+    """The simulator's log of one rubbing ramp: the tool acceleration [m/s^2] grows by
+    RAMP_RATE from t = 1 s up to `top` at the end of the run."""
     from .. import _core
     from ..grasping import top_grasp_pose
     X0 = top_grasp_pose()
-    t = np.linspace(0.0, 4.0, 801)
+    duration = 1.0 + top / RAMP_RATE  # [s]
+    t = np.linspace(0.0, duration, int(round(200 * duration)) + 1)
     # acceleration along +z_T (down, away from the grasp) grows linearly from t = 1 s: the
     # tangential load m (g - a) ... upward motion along -z_T loads the pads with m (g + a)
-    a_mag = np.clip(t - 1.0, 0, None) * 8.0  # [m/s^2]
+    a_mag = np.clip(t - 1.0, 0, None) * RAMP_RATE  # [m/s^2]
     ax_W = X0[:3, :3] @ np.array([0, 0, -1.0])
     vel = np.cumsum(a_mag) * (t[1] - t[0])
     pos = np.cumsum(vel) * (t[1] - t[0])
@@ -50,18 +60,60 @@ def estimate_mu(obj, cfg, seed=1, hold_force=None):
     motion = _core.ToolMotion(list(t), X, np.outer(a_mag, ax_W), np.zeros((len(t), 3)),
                               np.zeros((len(t), 3)))
     ctrl = cfg.make_controller(obj)
-    log = cfg.make_sim(obj, seed=seed).run(ctrl, motion, [(0.0, "grasp", hold_force)], 4.0, 0.0,
-                                           hold_force)
+    return cfg.make_sim(obj, seed=seed).run(ctrl, motion, [(0.0, "grasp", hold_force)],
+                                            float(t[-1]), 0.0, hold_force)
+
+
+def _breakaway(log) -> tuple[int, int] | None:
+    """(onset, slid): the first samples at which the object slides on the pads (faster than
+    SLIDE_SPEED) and at which it has slid SLIDE_BREAK from there (FIT_SAMPLES samples follow
+    it); None without such a breakaway (the slide of the elastic pads' shear
+    alone can pass 2 mm at a high mu, so the slide does not mark it)."""
+    slip = np.asarray(log["slip"], float)
+    speed = np.diff(slip) / np.diff(np.asarray(log["t"], float))
+    fast = np.flatnonzero(speed > SLIDE_SPEED)
+    if not fast.size:
+        return None
+    onset = int(fast[0])
+    slid = onset + np.flatnonzero(slip[onset:] > slip[onset] + SLIDE_BREAK)
+    if not slid.size or slid[0] + FIT_SAMPLES > len(slip):
+        return None
+    return onset, int(slid[0])
+
+
+def estimate_mu(obj, cfg, seed=1, hold_force=None, mu_max=None):
+    """Returns (mu_est, log). The grasp force (sum over the pads) is held at hold_force [N]
+    (default 3 m g: the object sticks at rest for mu >= 1/3); the tool acceleration grows until
+    the object breaks away (slides SLIDE_BREAK on the pads). A ramp that ends before is run
+    again with its top doubled, up to what breakaway needs at mu_max (default: the largest mu
+    the knowledge base allows, knowledge.MAX_MU); RuntimeError if even that does not break it.
+    The Coulomb (kinetic) mu is the pad ratio ft / fn just after the break: where the ratio
+    drops from its static peak (the pads' stiction; or, without one, where the object starts
+    sliding), a line through the next 8 samples (16 ms at 500 Hz) is evaluated at the break.
+    The line takes out the pads' viscous share, which grows with the sliding speed after the
+    break."""
+    from ..knowledge import MAX_MU
+    mu_max = MAX_MU if mu_max is None else mu_max
+    hold_force = 3.0 * obj.mass * 9.81 if hold_force is None else hold_force
+    largest = 1.1 * breakaway_acceleration(obj, cfg, hold_force, mu_max)  # [m/s^2]
+    top = RAMP_TOP
+    while (brk := _breakaway(log := _rubbing(obj, cfg, seed, hold_force, top))) is None:
+        if top >= largest:
+            raise RuntimeError(
+                f"estimate_mu({obj.name}): no breakaway: the object did not slide "
+                f"{SLIDE_BREAK * 1e3:g} mm under the largest load, a tool acceleration of "
+                f"{top:.1f} m/s^2 with a hold force of {hold_force:.3g} N (breakaway at mu = "
+                f"{mu_max:g} needs {largest / 1.1:.1f} m/s^2)")
+        top = min(2.0 * top, largest)
+    onset, slide = brk
     ratios = [np.hypot(w[:, 1], w[:, 2]) / np.maximum(np.abs(w[:, 0]), 1e-6)
               for w in (log["wrench0"], log["wrench1"])]
     mean = 0.5 * (ratios[0] + ratios[1])
-    # the drop is searched up to a gross slide of 2 mm (the elastic pads shear by a fraction of
-    # a millimetre before the break, so the slide alone does not mark it)
-    slide = int(np.argmax(log["slip"] > 2e-3))
+    # the drop is searched up to the breakaway's slide
     peak = np.maximum.accumulate(mean[:slide + 1])
     drop = np.flatnonzero(mean[1:slide + 1] < 0.95 * peak[:-1])
-    brk = int(drop[0]) + 1 if drop.size else int(np.argmax(log["slip"] > 2e-4))  # after the break
-    k = np.arange(brk, brk + 8)
+    brk = int(drop[0]) + 1 if drop.size else onset + 1  # the first sample after the break
+    k = np.arange(brk, brk + FIT_SAMPLES)
     est = [np.polyval(np.polyfit(k, r[k], 1), brk - 0.5) for r in ratios]
     return float(np.median(est)), log
 

@@ -11,8 +11,12 @@ body B in the world W).
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from .._core import ObjectModel
 
 GP = "GripperPivoting"
 SA = "SlippingAvoidance"
@@ -40,6 +44,9 @@ class PlanRecord:
     # The plan's controller schedule: {t [s], command (GraspCommand name), value [N]} in time
     # order; None for an old file that has none (command_schedule then rebuilds it).
     commands: list[dict] | None = None
+    # The plan's own object (an ObjectModel: plan.object_info, or the file's object_entry);
+    # None for an old file that has none (the replay then takes the knowledge base's).
+    object_info: ObjectModel | None = None
 
     @property
     def duration(self) -> float:
@@ -104,7 +111,7 @@ def record_from_plan(plan) -> PlanRecord:
                       q=np.asarray(tr.q, float).reshape(len(tr.t), -1),
                       qd=np.asarray(tr.qd, float).reshape(len(tr.t), -1),
                       phases=[dict(p) for p in tr.phases], switch_events=events,
-                      commands=commands)
+                      commands=commands, object_info=getattr(plan, "object_info", None))
 
 
 # --- reading one JSON entry: each helper names the field it refuses ------------------------
@@ -231,6 +238,10 @@ def record_from_json(entry: dict, where: str = "<json>") -> PlanRecord:
     events = _switch_events(entry, where)
     commands = _commands(entry, where)
     phases = _phases(tr, tw)
+    info = None
+    if "object_entry" in entry:
+        from ..knowledge import object_from_entry
+        info = object_from_entry(obj, entry["object_entry"], f"{where}.object_entry")
     return PlanRecord(object=obj, success=success,
                       status=_text(entry, "status", where, ""),
                       reason=_text(entry, "reason", where, ""),
@@ -238,7 +249,8 @@ def record_from_json(entry: dict, where: str = "<json>") -> PlanRecord:
                       start_angle=_num(entry.get("start_angle"), f"{where}.start_angle"),
                       goal_angle=_num(entry.get("goal_angle"), f"{where}.goal_angle"),
                       joint_names=list(names), t=t, q=q, qd=qd,
-                      phases=phases, switch_events=events, commands=commands)
+                      phases=phases, switch_events=events, commands=commands,
+                      object_info=info)
 
 
 def as_record(plan) -> PlanRecord:
@@ -425,13 +437,19 @@ def _object_track(X_WO: np.ndarray, held: np.ndarray, rest: np.ndarray | None) -
 def replay_scene(plans, robot, scene, knowledge=None, gap: float = 0.5) -> ReplayScene:
     """Plain replay data of plans executed one after another (a plan's timeline starts `gap`
     seconds after the previous one ends). `robot`: the RobotModel without an object; `scene`:
-    the Scene the plans were made in; knowledge: the KnowledgeBase of the objects."""
-    from ..knowledge import KnowledgeBase
-    kb = knowledge or KnowledgeBase.default()
+    the Scene the plans were made in. Each plan's object is its own (object_info, or the
+    file's object_entry); knowledge (default: the bundled KnowledgeBase) only stands in for a
+    plan that has none (an old file)."""
     records = [as_record(p) for p in plans]
     if not records:
         raise ValueError("replay: no plans")
-    infos = {r.object: kb[r.object] for r in records}
+    infos = {}  # per object name: the first plan's own object, else the knowledge base's
+    for r in records:
+        if r.object_info is not None:
+            infos.setdefault(r.object, r.object_info)
+    for i, r in enumerate(records):
+        if r.object not in infos:
+            infos[r.object] = _known_object(r, i, knowledge)
     objects = list(dict.fromkeys(r.object for r in records))
     ts, qs, segs, piv, phase, seg_ix = [], [], [], [], [], []
     link_poses: dict[str, list] = {f: [] for f in robot.frames}
@@ -440,7 +458,7 @@ def replay_scene(plans, robot, scene, knowledge=None, gap: float = 0.5) -> Repla
     offset = 0.0
     last_pose: dict[str, np.ndarray] = {}
     for i, rec in enumerate(records):
-        info = infos[rec.object]
+        info = infos[rec.object] if rec.object_info is None else rec.object_info
         t, q, poses, X_WO, held = _plan_samples(robot, scene, info, rec, q_prev)
         rest = last_pose.get(rec.object, _pick_pose(scene, info, rec))
         own = _object_track(X_WO, held, rest)
@@ -480,6 +498,17 @@ def replay_scene(plans, robot, scene, knowledge=None, gap: float = 0.5) -> Repla
                        segment=np.concatenate(seg_ix), joint_q=np.concatenate(qs),
                        robot_joint_names=list(robot.joint_names),
                        scene_name=getattr(scene, "name", ""))
+
+
+def _known_object(rec: PlanRecord, i: int, knowledge):
+    """The knowledge base's object of a plan without its own; ValueError naming the plan."""
+    from ..knowledge import KnowledgeBase
+    kb = knowledge or KnowledgeBase.default()
+    try:
+        return kb[rec.object]
+    except KeyError as exc:
+        raise ValueError(f"replay: plan {i} ({rec.object}): {exc.args[0]} (and the plan has "
+                         f"no object_entry)") from None
 
 
 def _fill_before_first(parts: list, scene, info, records) -> np.ndarray:

@@ -23,7 +23,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    help="output HTML (default: replay.html next to PLAN.json; with --each a "
                         "directory, default the file's directory)")
     p.add_argument("--each", action="store_true",
-                   help="one page per plan (replay_<object>.html) instead of one for all")
+                   help="one page per plan (replay_<i>_<object>.html, i: the plan's index "
+                        "in the file) instead of one for all")
 
 
 def load_scene(spec: str):

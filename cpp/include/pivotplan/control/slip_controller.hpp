@@ -83,6 +83,12 @@ struct SlipControllerParams {
   double leak_time = 1.0;         ///< leak time constant of the pseudo-integral [s], > 0
   double dynamic_max = 20.0;      ///< saturation of the dynamic part [N], >= 0
   double omega_deadband = 0.02;   ///< |omega| below this is ignored [rad/s], >= 0
+
+  /// True if a commanded grasp force [N] is in [min_force, max_force] (false for NaN): the one
+  /// test the controller, the real-time loop and the simulator apply to Grasp and Hold.
+  bool forceInRange(double force) const noexcept {
+    return force >= min_force && force <= max_force;
+  }
 };
 
 /// Everything one step computes.

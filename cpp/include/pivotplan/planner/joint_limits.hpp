@@ -1,11 +1,15 @@
 // Joint limits of a planner step as box bounds lb <= qd <= ub on the joint velocities [rad/s
 // or m/s]. Three limits, each intersecting the bounds in turn:
 //  - JointVelocityLimit: |qd| <= velocity_scale * URDF velocity limit;
-//  - AccelerationLimit: |qd - qd_prev| <= a dt around the previous step's velocity, always
-//    allowing a stop (base joints, ModelOptions.base_joints, have their own a);
+//  - AccelerationLimit: |qd - qd_prev| <= a dt around the previous step's velocity, braking
+//    included (base joints, ModelOptions.base_joints, have their own a). The planner relaxes it
+//    to "any slowing down toward 0" (allow_stop) only for a step whose QP is infeasible with it
+//    (an obstacle demanding a harder stop) and counts those steps;
 //  - JointPositionLimit: a damper qd <= gain (upper - margin - q) / dt (and the lower side),
-//    so a joint slows down before its limit and a step never crosses it; it wins where it
-//    disagrees with the others (the joint brakes harder). Continuous joints have none.
+//    so a joint slows down before its limit and a step never crosses it; with the acceleration
+//    limit also a speed from which the joint stops before the limit at that deceleration. It
+//    wins where it disagrees with the others (the joint brakes harder).
+//    Continuous joints have none.
 // jointVelocityBounds() applies the three in that order; `locked` dofs get lb = ub = 0.
 #pragma once
 #include <Eigen/Core>
@@ -18,7 +22,8 @@ struct JointLimitsOptions {
   double velocity_scale = 1.0;    ///< Fraction of the URDF velocity limits [-].
   double position_gain = 0.5;     ///< Fraction of the remaining range one step may use [-].
   double position_margin = 1e-3;  ///< Distance kept from the position limits [rad or m].
-  /// Arm (and pivot) joints [rad/s^2]; <= 0 or inf disables.
+  /// Arm (and pivot) joints [rad/s^2], speeding up and braking; <= 0 or inf disables. A step
+  /// may brake harder only where its QP is infeasible otherwise (MotionResult::hard_stops).
   double max_acceleration = 3.0;
   /// Base joints (ModelOptions.base_joints) [m/s^2 or rad/s^2].
   double max_base_acceleration = 1.0;
@@ -31,25 +36,30 @@ struct JointVelocityLimit {
 };
 
 struct AccelerationLimit {
-  double max_acceleration = 3.0;
-  double max_base_acceleration = 1.0;
-  /// No-op unless qd_prev has dof entries.
+  double max_acceleration = 3.0;       ///< [rad/s^2 or m/s^2]; <= 0 or inf: none
+  double max_base_acceleration = 1.0;  ///< [rad/s^2 or m/s^2]; <= 0 or inf: none
+  /// No-op unless qd_prev has dof entries. allow_stop: any slowing down toward 0 is allowed.
   void apply(const StepContext& ctx, const Eigen::VectorXd& qd_prev, Eigen::Ref<Eigen::VectorXd> lb,
-             Eigen::Ref<Eigen::VectorXd> ub) const;
+             Eigen::Ref<Eigen::VectorXd> ub, bool allow_stop = false) const;
+  /// The limit of one dof [rad/s^2 or m/s^2].
+  double acceleration(const RobotModel& model, int dof) const;
 };
 
 struct JointPositionLimit {
   double position_gain = 0.5;
   double position_margin = 1e-3;
   double velocity_scale = 1.0;  ///< for moving back inside from outside the limits
-  void apply(const StepContext& ctx, Eigen::Ref<Eigen::VectorXd> lb,
-             Eigen::Ref<Eigen::VectorXd> ub) const;
+  /// braking: also slow enough to stop before the limit at its deceleration (null: not).
+  void apply(const StepContext& ctx, Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub,
+             const AccelerationLimit* braking = nullptr) const;
 };
 
-/// The three limits in order, then `locked` (size dof or empty; nonzero = locked).
+/// The three limits in order, then `locked` (size dof or empty; nonzero = locked). Without
+/// qd_prev (empty) no acceleration limit; allow_stop: see AccelerationLimit.
 void jointVelocityBounds(const StepContext& ctx, const JointLimitsOptions& options,
                          const Eigen::VectorXi& locked, Eigen::Ref<Eigen::VectorXd> lb,
                          Eigen::Ref<Eigen::VectorXd> ub,
-                         const Eigen::VectorXd& qd_prev = Eigen::VectorXd());
+                         const Eigen::VectorXd& qd_prev = Eigen::VectorXd(),
+                         bool allow_stop = false);
 
 }  // namespace pivotplan

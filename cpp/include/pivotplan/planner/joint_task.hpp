@@ -1,5 +1,6 @@
 // Joint-position goals.
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,5 +28,14 @@ class JointTask : public Task {
   Eigen::VectorXd targets_;
   double gain_, max_velocity_, tolerance_;
 };
+
+class RobotModel;
+
+/// A JointTask toward targets [rad or m] of the model's dofs, checked against the joint limits:
+/// a target outside [lower, upper] is an InputError naming the joint; one within `margin`
+/// [rad or m] of a limit (JointLimitsOptions::position_margin: the planner keeps every joint
+/// that far inside) is moved to the margin, where the task can reach it.
+std::shared_ptr<JointTask> makeJointGoal(const RobotModel& model, const std::vector<int>& dofs,
+                                         const Eigen::VectorXd& targets, double margin);
 
 }  // namespace pivotplan

@@ -36,6 +36,13 @@ double approachAngle(const Eigen::Matrix3d& R_WT, const Eigen::Vector3d& forward
 Eigen::Matrix3d toolOrientation(const Eigen::Matrix3d& R_WO, double alpha,
                                 const Eigen::Matrix3d& R_TC = Eigen::Matrix3d::Identity());
 
+/// Largest angle between the object's z axis and its CoG seen from the grasp point [rad] that a
+/// request may have: beyond it, hanging vertical and standing upright contradict each other.
+constexpr double kMaxCogTilt = 0.5 * 3.14159265358979323846 / 180.0;
+
+/// Smallest verification resolution a request may ask for [m] (the work grows as its inverse).
+constexpr double kMinVerifyStep = 1e-5;
+
 struct PickAndPlaceRequest {
   ObjectModel object;       ///< The object as held (grasp frame O, CoG, shape, width).
   std::string object_name;  ///< Its obstacle in the scene at the pick ("" = none).
@@ -62,7 +69,7 @@ struct PickAndPlaceRequest {
   double retreat_distance = 0.20;   ///< Retreat along -z_T (backing out) after release [m].
   double grasp_time = 0.5;          ///< Duration of closing / opening the gripper [s].
   double open_margin = 0.03;        ///< Opening beyond the object's width when open [m].
-  double verify_step = 0.005;       ///< Verification resolution [m].
+  double verify_step = 0.005;       ///< Verification resolution [m], >= kMinVerifyStep.
   double grasp_force = 10.0;        ///< Force of the plan's Grasp command [N] (sum over the pads).
   /// Threshold [rad/s], debounce [s] and the smallest turn worth a pivoting window [rad].
   ModalitySwitchOptions switching{0.01, 0.25, 0.03};
@@ -156,6 +163,7 @@ struct PickAndPlacePlan {
   double verification_time = 0.0;      ///< Of which the verification pass [s].
   double max_verticality_error = 0.0;  ///< Largest pivot angle error while held [rad].
   double min_distance = 0.0;           ///< Smallest verified distance [m].
+  int hard_stops = 0;  ///< Steps braking beyond the acceleration limits (MotionResult::hard_stops).
   std::vector<MotionSummary> motions;
   StepTimings timings;
   /// What executing the plan does to the world: the object leaves its pick obstacle and

@@ -25,7 +25,10 @@ class ToolMotion {
   /// Samples with strictly increasing t (throws InputError naming samples[i].t otherwise, or
   /// a non-finite entry).
   explicit ToolMotion(std::vector<ToolMotionSample> samples);
-  /// Poses only: velocities and accelerations by central finite differences (zero at the ends).
+  /// Poses only: velocities and accelerations by central finite differences, zero at the end
+  /// samples: the tool is at rest there, as it is before and after the motion (sample() holds
+  /// the ends). Poses that start or end moving therefore make a velocity step, which shows as
+  /// an acceleration of about +-v / h at the samples next to the ends.
   static ToolMotion fromPoses(const std::vector<double>& t,
                               const std::vector<Eigen::Isometry3d>& X_WT);
   /// The motion held still at one pose.

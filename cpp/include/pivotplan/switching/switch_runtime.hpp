@@ -1,6 +1,8 @@
 // Firing the modality switch at run time: fed with (time, measured joint positions) samples,
 // it tracks how far the executed motion has progressed along the planned one and emits each
-// switch event when the execution reaches the planned sample where it starts. Real-time safe:
+// switch event when the execution reaches the planned sample where it starts. "Reaches" is
+// "is nearer to it than to the sample before": an event fires up to half a plan step early
+// (25 ms at the default dt of 0.05 s), ahead of the plan rather than behind it. Real-time safe:
 // everything is allocated at construction; update() never allocates and never throws.
 #pragma once
 #include <vector>
