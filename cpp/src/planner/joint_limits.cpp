@@ -18,15 +18,20 @@ void JointVelocityLimit::apply(const StepContext& ctx, Eigen::Ref<Eigen::VectorX
 
 void AccelerationLimit::apply(const StepContext& ctx, const Eigen::VectorXd& qd_prev,
                               Eigen::Ref<Eigen::VectorXd> lb, Eigen::Ref<Eigen::VectorXd> ub,
-                              bool allow_stop) const {
+                              double braking_scale) const {
   if (qd_prev.size() != ctx.model.dof()) return;
   for (int i = 0; i < ctx.model.dof(); ++i) {
     const double a = acceleration(ctx.model, i);
     if (!(a > 0) || !std::isfinite(a)) continue;
-    // within reach of the previous velocity (allow_stop: and any slowing down toward 0)
-    const double lo = qd_prev[i] - a * ctx.dt, hi = qd_prev[i] + a * ctx.dt;
-    lb[i] = std::max(lb[i], allow_stop ? std::min(lo, 0.0) : lo);
-    ub[i] = std::min(ub[i], allow_stop ? std::max(hi, 0.0) : hi);
+    // within reach of the previous velocity
+    const double v = qd_prev[i], step = a * ctx.dt;
+    double lo = v - step, hi = v + step;
+    if (braking_scale > 1.0) {  // slowing toward 0 by up to braking_scale steps, no further
+      lo = std::min(lo, std::max(v - braking_scale * step, 0.0));
+      hi = std::max(hi, std::min(v + braking_scale * step, 0.0));
+    }
+    lb[i] = std::max(lb[i], lo);
+    ub[i] = std::min(ub[i], hi);
   }
 }
 
@@ -94,15 +99,15 @@ void JointPositionLimit::apply(const StepContext& ctx, Eigen::Ref<Eigen::VectorX
 void jointVelocityBounds(const StepContext& ctx, const JointLimitsOptions& options,
                          const Eigen::VectorXi& locked, Eigen::Ref<Eigen::VectorXd> lb,
                          Eigen::Ref<Eigen::VectorXd> ub, const Eigen::VectorXd& qd_prev,
-                         bool allow_stop) {
+                         double braking_scale) {
   const double inf = std::numeric_limits<double>::infinity();
   lb.setConstant(-inf);
   ub.setConstant(inf);
   JointVelocityLimit{options.velocity_scale}.apply(ctx, lb, ub);
   const AccelerationLimit accel{options.max_acceleration, options.max_base_acceleration};
-  accel.apply(ctx, qd_prev, lb, ub, allow_stop);
+  accel.apply(ctx, qd_prev, lb, ub, braking_scale);
   JointPositionLimit{options.position_gain, options.position_margin, options.velocity_scale}.apply(
-      ctx, lb, ub, qd_prev.size() == ctx.model.dof() && !allow_stop ? &accel : nullptr);
+      ctx, lb, ub, qd_prev.size() == ctx.model.dof() ? &accel : nullptr);
   if (locked.size() == ctx.model.dof())
     for (int i = 0; i < ctx.model.dof(); ++i)
       if (locked[i]) lb[i] = ub[i] = 0.0;

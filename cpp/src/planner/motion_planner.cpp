@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <unordered_set>
 #include <utility>
@@ -38,6 +39,8 @@ inline double micros(Clock::time_point a, Clock::time_point b) {
 namespace {
 // How deep an ignored pair may penetrate in the verification pass [m].
 constexpr double kIgnoredPenetration = 2e-3;
+// The multiples of the acceleration limits a step infeasible within them may brake with, in turn.
+constexpr double kHardStopScales[] = {2.0, 4.0, 8.0, std::numeric_limits<double>::infinity()};
 // Most sub-samples the verification puts between two plan samples.
 constexpr int kMaxSubsteps = 10000000;
 
@@ -479,11 +482,13 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     c[3] = Clock::now();
     S.qd_prev = S.qd;
     QpInfo info = solver_->solve(problem, S.qd, step > 0);
-    if (info.status == QpStatus::Infeasible) {
-      // An obstacle demanding a harder stop than the acceleration limit allows: this step may
-      // slow any joint down toward 0 at once (a stop stays feasible), and it is counted.
+    // An obstacle demanding a harder stop than the acceleration limits allow: the braking may
+    // use 2, 4, 8 times them, then any slowing down toward 0 (a stop stays feasible), the first
+    // that is feasible; the step is counted.
+    for (const double scale : kHardStopScales) {
+      if (info.status != QpStatus::Infeasible) break;
       jointVelocityBounds(ctx, options_.limits, Eigen::VectorXi(), problem.lb, problem.ub,
-                          S.qd_prev, /*allow_stop=*/true);
+                          S.qd_prev, scale);
       S.qd = S.qd_prev;
       info = solver_->solve(problem, S.qd, false);
       if (info.status == QpStatus::Solved) ++result.hard_stops;

@@ -71,7 +71,8 @@ void validateRequest(const PickAndPlaceRequest& r, int robot_dof) {
              formatNumber(tilt * 180.0 / M_PI) +
              " deg from it seen from the grasp point); "
              "hanging vertical, the object could not stand upright at the pick and the place. "
-             "Plannable: within " +
+             "Grasp it above its CoG (an object frame O whose z axis passes through it); "
+             "plannable: within " +
              formatNumber(kMaxCogTilt * 180.0 / M_PI) + " deg");
   }
   need(r.q0.size() == 0 || (r.q0.size() == robot_dof && r.q0.allFinite()),

@@ -1,10 +1,12 @@
 // The joint limits' box bounds (joint_limits.hpp) driven step by step: a joint pushed toward its
 // upper limit as fast as the bounds allow (qd = ub every step) never changes its velocity by more
 // than a dt, braking included, and stops before upper - margin; the stopping speed against its
-// closed form; allow_stop lets a step brake to 0 at once.
+// closed form; braking_scale lets a step brake harder, but never reverse further.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <utility>
 
 #include "pivotplan/model/kinematics.hpp"
 #include "pivotplan/planner/joint_limits.hpp"
@@ -75,18 +77,25 @@ TEST(JointLimits, TheStoppingSpeedStopsInTheRoomLeft) {
   }
 }
 
-TEST(JointLimits, AllowStopLetsAStepBrakeToZeroAtOnce) {
+TEST(JointLimits, ABrakingScaleBrakesHarderButReversesNoFurther) {
   Arm arm;
   const double dt = 0.05, a = arm.options.max_acceleration;
   const int n = arm.model.dof();
   Eigen::VectorXd lb(n), ub(n), qd = Eigen::VectorXd::Zero(n);
   arm.data.q = test::startQ(arm.model);
-  qd[arm.dof] = 0.6;  // far from the limit: only the acceleration bound binds
+  qd[arm.dof] = 0.6;  // far from the limit: only the acceleration bound binds (a dt = 0.15)
   jointVelocityBounds(arm.ctx(dt), arm.options, Eigen::VectorXi(), lb, ub, qd);
   EXPECT_NEAR(lb[arm.dof], 0.6 - a * dt, 1e-12);
-  jointVelocityBounds(arm.ctx(dt), arm.options, Eigen::VectorXi(), lb, ub, qd, true);
-  EXPECT_LE(lb[arm.dof], 0.0);
   EXPECT_NEAR(ub[arm.dof], 0.6 + a * dt, 1e-12);
+  const double inf = std::numeric_limits<double>::infinity();
+  for (const auto& [scale, lo] : {std::pair{2.0, 0.6 - 2 * a * dt}, {4.0, 0.0}, {inf, 0.0}}) {
+    jointVelocityBounds(arm.ctx(dt), arm.options, Eigen::VectorXi(), lb, ub, qd, scale);
+    EXPECT_NEAR(lb[arm.dof], lo, 1e-12) << "scale " << scale;
+    EXPECT_NEAR(ub[arm.dof], 0.6 + a * dt, 1e-12) << "speeding up is never relaxed";
+  }
+  qd[arm.dof] = 0.1;  // slower than a dt: the normal bound already reverses to -0.05
+  jointVelocityBounds(arm.ctx(dt), arm.options, Eigen::VectorXi(), lb, ub, qd, inf);
+  EXPECT_NEAR(lb[arm.dof], 0.1 - a * dt, 1e-12);
 }
 
 }  // namespace

@@ -2,9 +2,10 @@
 // or m/s]. Three limits, each intersecting the bounds in turn:
 //  - JointVelocityLimit: |qd| <= velocity_scale * URDF velocity limit;
 //  - AccelerationLimit: |qd - qd_prev| <= a dt around the previous step's velocity, braking
-//    included (base joints, ModelOptions.base_joints, have their own a). The planner relaxes it
-//    to "any slowing down toward 0" (allow_stop) only for a step whose QP is infeasible with it
-//    (an obstacle demanding a harder stop) and counts those steps;
+//    included (base joints, ModelOptions.base_joints, have their own a). Only for a step whose
+//    QP is infeasible with it (an obstacle demanding a harder stop) does the planner let the
+//    braking use 2, 4, 8 times the limit, then any slowing down toward 0 (braking_scale), the
+//    first that is feasible, and count the step (MotionResult::hard_stops);
 //  - JointPositionLimit: a damper qd <= gain (upper - margin - q) / dt (and the lower side),
 //    so a joint slows down before its limit and a step never crosses it; with the acceleration
 //    limit also a speed from which the joint stops before the limit at that deceleration. It
@@ -38,9 +39,10 @@ struct JointVelocityLimit {
 struct AccelerationLimit {
   double max_acceleration = 3.0;       ///< [rad/s^2 or m/s^2]; <= 0 or inf: none
   double max_base_acceleration = 1.0;  ///< [rad/s^2 or m/s^2]; <= 0 or inf: none
-  /// No-op unless qd_prev has dof entries. allow_stop: any slowing down toward 0 is allowed.
+  /// No-op unless qd_prev has dof entries. braking_scale > 1: slowing down toward 0 may take up
+  /// to braking_scale times a dt (inf: any slowing down toward 0), never past 0 beyond a dt.
   void apply(const StepContext& ctx, const Eigen::VectorXd& qd_prev, Eigen::Ref<Eigen::VectorXd> lb,
-             Eigen::Ref<Eigen::VectorXd> ub, bool allow_stop = false) const;
+             Eigen::Ref<Eigen::VectorXd> ub, double braking_scale = 1.0) const;
   /// The limit of one dof [rad/s^2 or m/s^2].
   double acceleration(const RobotModel& model, int dof) const;
 };
@@ -55,11 +57,11 @@ struct JointPositionLimit {
 };
 
 /// The three limits in order, then `locked` (size dof or empty; nonzero = locked). Without
-/// qd_prev (empty) no acceleration limit; allow_stop: see AccelerationLimit.
+/// qd_prev (empty) no acceleration limit; braking_scale: see AccelerationLimit.
 void jointVelocityBounds(const StepContext& ctx, const JointLimitsOptions& options,
                          const Eigen::VectorXi& locked, Eigen::Ref<Eigen::VectorXd> lb,
                          Eigen::Ref<Eigen::VectorXd> ub,
                          const Eigen::VectorXd& qd_prev = Eigen::VectorXd(),
-                         bool allow_stop = false);
+                         double braking_scale = 1.0);
 
 }  // namespace pivotplan

@@ -105,7 +105,8 @@ struct MotionResult {
   double max_verticality_error = 0.0;  ///< Largest pivot angle error while held [rad].
   double min_distance = 0.0;           ///< Smallest distance seen over the motion [m].
   /// Steps whose QP was infeasible within the acceleration limits and that were solved with
-  /// braking unbounded (JointLimitsOptions::max_acceleration); 0 when the plan keeps them.
+  /// braking at 2, 4, 8 times them or unbounded (JointLimitsOptions::max_acceleration); 0 when
+  /// the plan keeps them.
   int hard_stops = 0;
   /// Per step k: the distance pairs computed at its sample q_k (within the influence
   /// distance, ignored ones included), which the verification pass reuses instead of
