@@ -240,6 +240,11 @@ def test_an_object_whose_cog_is_off_its_axis_is_refused_naming_p_ocog(shelf):
             with pytest.raises(ValueError, match=rf"object.p_OCog: the CoG is {dy * 1e3:g} mm off "
                                                  rf"the object's z axis \({tilt:g} deg"):
                 _checked(shelf, e, place="layer_0.60")
+    # a CoG above the grasp point (z_O points down): it would hang upside down
+    e.p_OCog = np.array([0.0, 0.0, -cz])
+    with pytest.raises(ValueError, match=r"object.p_OCog: the CoG is 0 mm off the object's z "
+                                         r"axis \(180 deg"):
+        _checked(shelf, e, place="layer_0.60")
 
 
 def test_pick_given_as_a_mapping_names_the_pick(shelf):

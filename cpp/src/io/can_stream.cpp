@@ -7,8 +7,9 @@ namespace pivotplan {
 using detail::monotonicUs;
 
 namespace {
-/// Frames a read takes after its deadline before it gives up on a bus busy with other ids.
-constexpr int kFramesPastDeadline = 64;
+/// Frames a read takes once it has bytes or its deadline has passed, before it returns (what
+/// it has, or Timeout) on a bus busy with other ids.
+constexpr int kExtraFrames = 64;
 }  // namespace
 
 CanStream::CanStream(CanBus& bus, std::uint32_t tx_id, std::uint32_t rx_id)
@@ -20,7 +21,7 @@ IoStatus CanStream::read(std::uint8_t* buf, std::size_t capacity, std::size_t* g
   if (!buf || capacity == 0) return IoStatus::InvalidArgument;
   const long long deadline = monotonicUs() + (timeout_us > 0 ? timeout_us : 0);
   CanFrame frame;
-  int past_deadline = 0;
+  int extra = 0;
   // Take every frame already waiting, then wait for more only while nothing is buffered.
   for (;;) {
     const long long left = deadline - monotonicUs();
@@ -29,9 +30,10 @@ IoStatus CanStream::read(std::uint8_t* buf, std::size_t capacity, std::size_t* g
     if (s == IoStatus::Ok) {
       rx_.push(frame);
       if (rx_.available() >= capacity) break;
-      // Frames for other ids on a busy bus must not hold the read past its deadline: once it
-      // has passed, only a bounded number more is taken (what was already waiting, mostly).
-      if (left <= 0 && ++past_deadline > kFramesPastDeadline) {
+      // Frames for other ids on a busy bus must not hold the read: once bytes are buffered
+      // (the read returns what is waiting) or the deadline has passed, only a bounded number
+      // more is taken.
+      if ((rx_.available() || left <= 0) && ++extra > kExtraFrames) {
         if (rx_.available()) break;
         return IoStatus::Timeout;
       }

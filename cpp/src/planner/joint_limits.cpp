@@ -41,8 +41,8 @@ double AccelerationLimit::acceleration(const RobotModel& model, int dof) const {
 
 namespace {
 // The largest speed [rad/s or m/s] from which steps of dt [s], each slowing by a dt, stop
-// within `room` [rad or m]: v^2 / (2 a) + v dt / 2 = room. Exact for the steps: from
-// v = stoppingSpeed(x), one step leaves x - v dt, whose stopping speed is v - a dt.
+// within `room` [rad or m]: v^2 / (2 a) + v dt / 2 = room. One step from v = stoppingSpeed(x)
+// leaves x - v dt, whose stopping speed is exactly v - a dt.
 double stoppingSpeed(double room, double a, double dt) {
   if (!(room > 0)) return 0.0;
   return a * (std::sqrt(0.25 * dt * dt + 2.0 * room / a) - 0.5 * dt);
@@ -50,9 +50,10 @@ double stoppingSpeed(double room, double a, double dt) {
 
 // The speed bound toward a limit `room` [rad or m] away that lets the joint brake at a
 // [rad/s^2 or m/s^2] at most, together with the damper gain room / dt. The damper slows by
-// gain v per step: within a from v* = a dt / gain down, reached at room r* = v* dt / gain. So
-// above r* the joint brakes at a toward v* at r* (the stopping speed of room - r* + v*^2 / 2a),
-// below it the damper alone binds.
+// gain v per step, within a dt below v* = a dt / gain, where room r* = v* dt / gain. Above r*
+// the bound is the stopping speed of room - r* + v*^2 / (2a): the joint brakes at a and enters
+// r* below v* (0.78 v* at gain 0.5), where the damper alone binds. (Checked by stepping: at
+// the bound, braking within a dt is always feasible, for gains 0.01-1; test_joint_limits.)
 double brakingBound(double room, double a, double dt, double gain) {
   if (!(a > 0) || !std::isfinite(a) || !(gain > 0)) return std::numeric_limits<double>::infinity();
   const double v_star = a * dt / gain, r_star = v_star * dt / gain;

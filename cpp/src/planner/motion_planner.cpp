@@ -684,6 +684,9 @@ bool MotionPlanner::verify(PlanningWorkspace& ws, const Motion& motion,
                            const std::vector<Eigen::VectorXd>& samples, double max_step,
                            double* min_distance, std::string* reason,
                            const std::vector<std::vector<DistancePair>>* known) {
+  if (!(max_step >= kMinVerifyStep) || !std::isfinite(max_step))
+    throw InputError(motion.name + ": verification step " + formatNumber(max_step) +
+                     " m: must be finite and >= " + formatNumber(kMinVerifyStep) + " m");
   ws.world().resetWarmStart();
   Verifier v(ws, motion, options_.influence_distance, max_step, known, reason);
   const bool ok = v.run(samples);

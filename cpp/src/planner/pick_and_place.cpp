@@ -65,7 +65,7 @@ void validateRequest(const PickAndPlaceRequest& r, int robot_dof) {
     // orientation goals on O) agree only while the CoG lies on z_O: 1 mm off on E (0.95 deg)
     // already left the lift stuck, 0.5 mm (0.48 deg) planned.
     const Eigen::Vector3d& c = r.object.p_OCog;
-    const double off = std::hypot(c.x(), c.y()), tilt = std::atan2(off, std::abs(c.z()));
+    const double off = std::hypot(c.x(), c.y()), tilt = std::atan2(off, c.z());  // z_O: down
     need(tilt <= kMaxCogTilt,
          "object.p_OCog: the CoG is " + formatNumber(off * 1e3) + " mm off the object's z axis (" +
              formatNumber(tilt * 180.0 / M_PI) +

@@ -98,20 +98,25 @@ TEST(CanStream, BytesCrossAnInMemoryBus) {
   EXPECT_EQ(a.write(msg.data(), 1, &n, 0), IoStatus::Closed);
 }
 
-/// A bus flooded with frames for another id: every receive returns one at once.
+/// A bus flooded with frames for another id: every receive returns one at once (the first
+/// `ours` of them for id 0x101, 3 bytes 0x42 ...).
 class FloodedBus final : public CanBus {
  public:
+  explicit FloodedBus(int ours = 0) : ours_(ours) {}
   IoStatus send(const CanFrame&, int) noexcept override { return IoStatus::Ok; }
   IoStatus receive(CanFrame* frame, int) noexcept override {
     *frame = CanFrame{};
-    frame->id = 0x555;
-    frame->dlc = 8;
-    ++received;
+    frame->id = received++ < ours_ ? 0x101 : 0x555;
+    frame->dlc = 3;
+    frame->data[0] = 0x42;
     return IoStatus::Ok;
   }
   bool isOpen() const noexcept override { return true; }
   void close() noexcept override {}
   long received = 0;
+
+ private:
+  int ours_;
 };
 
 TEST(CanStream, AReadOnABusBusyWithOtherIdsEndsAtItsDeadline) {
@@ -124,6 +129,19 @@ TEST(CanStream, AReadOnABusBusyWithOtherIdsEndsAtItsDeadline) {
   EXPECT_EQ(s.read(buf, sizeof buf, &got, 2000), IoStatus::Timeout);
   EXPECT_EQ(got, 0u);
   EXPECT_GT(bus.received, 0);
+}
+
+TEST(CanStream, AReadWithBytesReturnsThemOnABusBusyWithOtherIds) {
+  // Our frame first, then the flood: the read returns our bytes after a bounded number of
+  // frames, not at its 10 s deadline (before, it held them until the deadline).
+  FloodedBus bus(1);
+  CanStream s(bus, 0x100, 0x101);
+  std::uint8_t buf[16];
+  std::size_t got = 0;
+  ASSERT_EQ(s.read(buf, sizeof buf, &got, 10000000), IoStatus::Ok);
+  EXPECT_EQ(got, 3u);
+  EXPECT_EQ(buf[0], 0x42);
+  EXPECT_LE(bus.received, 1 + 65);
 }
 
 TEST(CanStream, APollStillTakesAFrameQueuedBehindOthers) {

@@ -179,7 +179,8 @@ TEST(MotionPlanner, FailuresComeBackAsStatusesWithReasons) {
   MotionResult r = planner.plan(scene, motion, q, tr, t);
   EXPECT_EQ(r.status, PlanStatus::Infeasible);
   EXPECT_NE(r.reason.find("reach"), std::string::npos);
-  EXPECT_EQ(f->calls, 5);  // the step, then with braking at 2, 4, 8 times the limits and any
+  // the step, then again with braking at 2, 4 and 8 times the limits and with any braking
+  EXPECT_EQ(f->calls, 5);
   // the problem it was given: H symmetric positive definite, bounds = the velocity limits
   const QpProblem& p = f->last;
   EXPECT_LT((p.H - p.H.transpose()).norm(), 1e-12);

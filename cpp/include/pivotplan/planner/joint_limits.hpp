@@ -23,7 +23,7 @@ struct JointLimitsOptions {
   double velocity_scale = 1.0;    ///< Fraction of the URDF velocity limits [-].
   double position_gain = 0.5;     ///< Fraction of the remaining range one step may use [-].
   double position_margin = 1e-3;  ///< Distance kept from the position limits [rad or m].
-  /// Arm (and pivot) joints [rad/s^2], speeding up and braking; <= 0 or inf disables. A step
+  /// Arm (and pivot) joints [rad/s^2], speeding up and braking, > 0; inf disables. A step
   /// may brake harder only where its QP is infeasible otherwise (MotionResult::hard_stops).
   double max_acceleration = 3.0;
   /// Base joints (ModelOptions.base_joints) [m/s^2 or rad/s^2].
@@ -37,8 +37,8 @@ struct JointVelocityLimit {
 };
 
 struct AccelerationLimit {
-  double max_acceleration = 3.0;       ///< [rad/s^2 or m/s^2]; <= 0 or inf: none
-  double max_base_acceleration = 1.0;  ///< [rad/s^2 or m/s^2]; <= 0 or inf: none
+  double max_acceleration = 3.0;       ///< [rad/s^2 or m/s^2]; inf (or <= 0): none
+  double max_base_acceleration = 1.0;  ///< [rad/s^2 or m/s^2]; inf (or <= 0): none
   /// No-op unless qd_prev has dof entries. braking_scale > 1: slowing down toward 0 may take up
   /// to braking_scale times a dt (inf: any slowing down toward 0), never past 0 beyond a dt.
   void apply(const StepContext& ctx, const Eigen::VectorXd& qd_prev, Eigen::Ref<Eigen::VectorXd> lb,

@@ -115,6 +115,9 @@ struct MotionResult {
   bool ok() const { return status == PlanStatus::Success; }
 };
 
+/// Smallest verification resolution a request may ask for [m] (the work grows as its inverse).
+constexpr double kMinVerifyStep = 1e-5;
+
 class MotionPlanner {
  public:
   /// Throws InputError naming the option that is out of range. Unset (NaN) margins become the
@@ -165,6 +168,7 @@ class MotionPlanner {
   /// over the pairs that must not touch [m] (+inf if none came within the influence distance).
   /// `known` (optional): the pairs already computed at samples[0..known.size()) (a motion's
   /// MotionResult::step_pairs, with the same obstacles), used instead of recomputing them.
+  /// Throws InputError unless max_step is finite and >= kMinVerifyStep.
   bool verify(PlanningWorkspace& ws, const Motion& motion,
               const std::vector<Eigen::VectorXd>& samples, double max_step, double* min_distance,
               std::string* reason, const std::vector<std::vector<DistancePair>>* known = nullptr);

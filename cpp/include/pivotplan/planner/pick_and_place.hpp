@@ -40,9 +40,6 @@ Eigen::Matrix3d toolOrientation(const Eigen::Matrix3d& R_WO, double alpha,
 /// request may have: beyond it, hanging vertical and standing upright contradict each other.
 constexpr double kMaxCogTilt = 0.5 * 3.14159265358979323846 / 180.0;
 
-/// Smallest verification resolution a request may ask for [m] (the work grows as its inverse).
-constexpr double kMinVerifyStep = 1e-5;
-
 struct PickAndPlaceRequest {
   ObjectModel object;       ///< The object as held (grasp frame O, CoG, shape, width).
   std::string object_name;  ///< Its obstacle in the scene at the pick ("" = none).
