@@ -205,20 +205,21 @@ def from_urdf(path: typing.Any, root: str | None = None, tip: str | None = None,
         raise ValueError(_config_names(str(exc), cfg.source, given)) from None
 
 
-# The C++ ModelOptions fields and the config fields (= from_urdf keywords) they come from.
-_CONFIG_FIELDS = {"base_joints": "base_joints", "finger_joints": "finger_joints",
-                  "pivot_joint": "pivot_joint", "pivot_axis_T": "pivot_axis",
-                  "pivot_velocity_limit": "pivot_velocity_limit",
-                  "max_gripper_opening": "max_gripper_opening",
-                  "link_mesh_collision": "meshes.links"}
+# The C++ ModelOptions fields, the config file's fields and the from_urdf keywords they come from.
+_CONFIG_FIELDS = {"base_joints": ("base_joints", "base_joints"),
+                  "finger_joints": ("finger_joints", "finger_joints"),
+                  "pivot_joint": ("pivot_joint", "pivot_joint"),
+                  "pivot_axis_T": ("pivot_axis", "pivot_axis"),
+                  "pivot_velocity_limit": ("pivot_velocity_limit", "pivot_velocity_limit"),
+                  "max_gripper_opening": ("max_gripper_opening", "max_gripper_opening"),
+                  "link_mesh_collision": ("meshes.links", "link_meshes")}
 
 
 def _config_names(message: str, source: str, overrides: set) -> str:
     """A model error in the words of the config: ``ModelOptions.finger_joints`` becomes
     ``robot.yaml.finger_joints`` (or ``from_urdf.finger_joints`` when a keyword set it)."""
     file = Path(source).name if source != "<config>" else "config"
-    for cpp, name in _CONFIG_FIELDS.items():
-        keyword = "link_meshes" if name == "meshes.links" else name
+    for cpp, (name, keyword) in _CONFIG_FIELDS.items():
         where = f"from_urdf.{keyword}" if keyword in overrides else f"{file}.{name}"
         message = message.replace(f"ModelOptions.{cpp}", where)
     return message

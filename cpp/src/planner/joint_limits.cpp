@@ -22,7 +22,7 @@ void AccelerationLimit::apply(const StepContext& ctx, const Eigen::VectorXd& qd_
   if (qd_prev.size() != ctx.model.dof()) return;
   for (int i = 0; i < ctx.model.dof(); ++i) {
     const double a = acceleration(ctx.model, i);
-    if (!(a > 0) || !std::isfinite(a)) continue;
+    if (!std::isfinite(a)) continue;
     // within reach of the previous velocity
     const double v = qd_prev[i], step = a * ctx.dt;
     double lo = v - step, hi = v + step;
@@ -36,7 +36,14 @@ void AccelerationLimit::apply(const StepContext& ctx, const Eigen::VectorXd& qd_
 }
 
 double AccelerationLimit::acceleration(const RobotModel& model, int dof) const {
-  return model.isBaseDof(dof) ? max_base_acceleration : max_acceleration;
+  const double a = model.isBaseDof(dof) ? max_base_acceleration : max_acceleration;
+  return a > 0 && std::isfinite(a) ? a : std::numeric_limits<double>::infinity();
+}
+
+bool AccelerationLimit::canStop(const StepContext& ctx, const Eigen::VectorXd& qd) const {
+  for (int i = 0; i < qd.size(); ++i)
+    if (std::abs(qd[i]) > acceleration(ctx.model, i) * ctx.dt * (1 + 1e-9)) return false;
+  return true;
 }
 
 namespace {
@@ -55,7 +62,7 @@ double stoppingSpeed(double room, double a, double dt) {
 // r* below v* (0.78 v* at gain 0.5), where the damper alone binds. (Checked by stepping: at
 // the bound, braking within a dt is always feasible, for gains 0.01-1; test_joint_limits.)
 double brakingBound(double room, double a, double dt, double gain) {
-  if (!(a > 0) || !std::isfinite(a) || !(gain > 0)) return std::numeric_limits<double>::infinity();
+  if (!std::isfinite(a) || !(gain > 0)) return std::numeric_limits<double>::infinity();
   const double v_star = a * dt / gain, r_star = v_star * dt / gain;
   if (room <= r_star) return std::numeric_limits<double>::infinity();
   return stoppingSpeed(room - r_star + v_star * v_star / (2.0 * a), a, dt);

@@ -343,18 +343,6 @@ void addStepTimings(StepTimings& T, const Clock::time_point (&c)[5], int rows, i
   T.pairs += used_pairs;
 }
 
-// True if every joint's velocity qd [rad/s or m/s] can become 0 in one step within its
-// acceleration limit.
-bool canStopInOneStep(const StepContext& ctx, const JointLimitsOptions& o,
-                      const Eigen::VectorXd& qd) {
-  const AccelerationLimit accel{o.max_acceleration, o.max_base_acceleration};
-  for (int i = 0; i < qd.size(); ++i) {
-    const double a = accel.acceleration(ctx.model, i);
-    if (a > 0 && std::isfinite(a) && std::abs(qd[i]) > a * ctx.dt * (1 + 1e-9)) return false;
-  }
-  return true;
-}
-
 // One Euler step q += qd dt [rad or m], t += dt [s], locked dofs exactly still whatever the
 // solver's tolerance; the sample goes to the writer (its velocity is set by the next step, 0 at
 // the end).
@@ -418,6 +406,25 @@ QpProblem& MotionPlanner::buildStep(const Motion& motion, AxisAlignTask* pivot_t
   return S.builder.finish();
 }
 
+QpInfo MotionPlanner::solveStep(const StepContext& ctx, QpProblem& problem, bool warm,
+                                MotionResult& result) {
+  Stepper& S = *stepper_;
+  S.qd_prev = S.qd;
+  QpInfo info = solver_->solve(problem, S.qd, warm);
+  // An obstacle demanding a harder stop than the acceleration limits allow: the braking may
+  // use 2, 4, 8 times them, then any slowing down toward 0 (a stop stays feasible), the first
+  // that is feasible; the step is counted.
+  for (const double scale : kHardStopScales) {
+    if (info.status != QpStatus::Infeasible) break;
+    jointVelocityBounds(ctx, options_.limits, Eigen::VectorXi(), problem.lb, problem.ub, S.qd_prev,
+                        scale);
+    S.qd = S.qd_prev;
+    info = solver_->solve(problem, S.qd, false);
+    if (info.status == QpStatus::Solved) ++result.hard_stops;
+  }
+  return info;
+}
+
 MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstacle>& obstacles,
                                  const Motion& motion, Eigen::VectorXd& q, Trajectory& out,
                                  double& t) {
@@ -442,6 +449,8 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     if (S.locked[i]) S.qd[i] = 0.0;
   S.ignore.emplace(ws, motion);
   const StepContext ctx{model, ws.data(), options_.dt};
+  const AccelerationLimit accel{options_.limits.max_acceleration,
+                                options_.limits.max_base_acceleration};
   const bool held = model.hasObject();
   CollisionLimit collision(
       model, {options_.security_margin, options_.object_margin, options_.damper_gain});
@@ -463,7 +472,7 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     result.steps = step;
     // Done when the goals are reached and the joints can stop within one step's deceleration
     // (the motion ends at rest: its last velocity is 0).
-    if (all_reached && canStopInOneStep(ctx, options_.limits, S.qd)) return result;
+    if (all_reached && accel.canStop(ctx, S.qd)) return result;
     if (step == options_.max_steps) {
       result.reason = motion.name + ": goal not reached in " + std::to_string(step) +
                       " steps (error " + std::to_string(err) + ")";
@@ -480,19 +489,7 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     int used = 0;
     QpProblem& problem = buildStep(motion, pivot_task.get(), ctx, pairs, collision, &used);
     c[3] = Clock::now();
-    S.qd_prev = S.qd;
-    QpInfo info = solver_->solve(problem, S.qd, step > 0);
-    // An obstacle demanding a harder stop than the acceleration limits allow: the braking may
-    // use 2, 4, 8 times them, then any slowing down toward 0 (a stop stays feasible), the first
-    // that is feasible; the step is counted.
-    for (const double scale : kHardStopScales) {
-      if (info.status != QpStatus::Infeasible) break;
-      jointVelocityBounds(ctx, options_.limits, Eigen::VectorXi(), problem.lb, problem.ub,
-                          S.qd_prev, scale);
-      S.qd = S.qd_prev;
-      info = solver_->solve(problem, S.qd, false);
-      if (info.status == QpStatus::Solved) ++result.hard_stops;
-    }
+    const QpInfo info = solveStep(ctx, problem, step > 0, result);
     c[4] = Clock::now();
     addStepTimings(timings_, c, problem.numRows(), used);
     if (info.status != QpStatus::Solved) {

@@ -97,7 +97,7 @@ def estimate_mu(obj, cfg, seed=1, hold_force=None, mu_max=None):
     hold_force = 3.0 * obj.mass * 9.81 if hold_force is None else hold_force
     largest = 1.1 * breakaway_acceleration(obj, cfg, hold_force, mu_max)  # [m/s^2]
     top = RAMP_TOP
-    while (brk := _breakaway(log := _rubbing(obj, cfg, seed, hold_force, top))) is None:
+    while (breakaway := _breakaway(log := _rubbing(obj, cfg, seed, hold_force, top))) is None:
         if top >= largest:
             raise RuntimeError(
                 f"estimate_mu({obj.name}): no breakaway: the object did not slide "
@@ -105,7 +105,7 @@ def estimate_mu(obj, cfg, seed=1, hold_force=None, mu_max=None):
                 f"{top:.1f} m/s^2 with a hold force of {hold_force:.3g} N (breakaway at mu = "
                 f"{mu_max:g} needs {largest / 1.1:.1f} m/s^2)")
         top = min(2.0 * top, largest)
-    onset, slide = brk
+    onset, slide = breakaway
     ratios = [np.hypot(w[:, 1], w[:, 2]) / np.maximum(np.abs(w[:, 0]), 1e-6)
               for w in (log["wrench0"], log["wrench1"])]
     mean = 0.5 * (ratios[0] + ratios[1])

@@ -43,8 +43,10 @@ struct AccelerationLimit {
   /// to braking_scale times a dt (inf: any slowing down toward 0), never past 0 beyond a dt.
   void apply(const StepContext& ctx, const Eigen::VectorXd& qd_prev, Eigen::Ref<Eigen::VectorXd> lb,
              Eigen::Ref<Eigen::VectorXd> ub, double braking_scale = 1.0) const;
-  /// The limit of one dof [rad/s^2 or m/s^2].
+  /// The limit of one dof [rad/s^2 or m/s^2]; inf where none is set (<= 0, NaN or inf).
   double acceleration(const RobotModel& model, int dof) const;
+  /// True if every joint's velocity qd [rad/s or m/s] can become 0 within one step of dt [s].
+  bool canStop(const StepContext& ctx, const Eigen::VectorXd& qd) const;
 };
 
 struct JointPositionLimit {

@@ -189,6 +189,9 @@ class MotionPlanner {
   QpProblem& buildStep(const Motion& motion, AxisAlignTask* pivot_task, const StepContext& ctx,
                        const std::vector<DistancePair>& pairs, CollisionLimit& collision,
                        int* used);
+  // The step's QP solved into the stepper's qd (warm: from the last solution); an infeasible
+  // one again with the braking relaxed (kHardStopScales), counted in result.hard_stops.
+  QpInfo solveStep(const StepContext& ctx, QpProblem& problem, bool warm, MotionResult& result);
   PlannerOptions options_;
   AllowedCollisionMatrix acm_;
   std::unique_ptr<QpSolver> solver_;
