@@ -17,7 +17,8 @@ target_compile_options(pivotplan_rt PRIVATE -Wall -Wextra -Wpedantic)
 target_compile_definitions(pivotplan_rt PRIVATE PIVOTPLAN_VERSION="${PROJECT_VERSION}")
 
 # pivotplan-rt (app/): the real-time executable. Its library links pivotplan_rt (control, io,
-# switching, common) and yaml-cpp, never planner/ or sim/ (ARCHITECTURE.md).
+# switching, common) and yaml-cpp, never planner/ or sim/ (the real-time side stays apart: README,
+# "Layout").
 find_package(yaml-cpp REQUIRED)
 add_library(pivotplan_app STATIC ${PIVOTPLAN_APP_SOURCES})
 target_include_directories(pivotplan_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 
 import numpy as np
 import pytest
@@ -424,6 +425,37 @@ def test_no_pivoting_baseline_keeps_the_pivot_joint_constant(desk72, a):
     assert check["goal_angle"] == pytest.approx(a, abs=ANGLE_TOL)
 
 
+
+def test_a_held_object_further_off_vertical_than_allowed_fails_the_plan(robot_model, free_plan):
+    # The desk plan's largest tilt, as the planner reports it; the same request planned with
+    # the limit just above it is the same plan, and just below it no candidate passes.
+    worst = free_plan.max_verticality_error
+    assert 0 < worst < pp.PlannerOptions().max_verticality_error
+
+    def replan(limit):
+        options = pp.PlannerOptions()
+        options.max_verticality_error = limit
+        scene = pp.Scene.builtin("desk", height=0.72)
+        planner = pp.Planner(robot_model, scene, options=options)
+        for name, (pick, _) in scene.assignments.items():
+            scene.put(planner.knowledge[name], pick)
+        return planner.plan_pick_and_place("E")
+
+    above = replan(1.1 * worst)
+    assert above.success, above.reason
+    assert above.max_verticality_error == worst
+    np.testing.assert_array_equal(above.trajectory.q, free_plan.trajectory.q)
+    below = replan(0.9 * worst)
+    assert not below.success and below.status == "NotVertical"
+    tilt = float(re.search(r"hangs (\S+) rad off vertical", below.reason).group(1))
+    assert tilt > 0.9 * worst
+    assert "PlannerOptions.max_verticality_error" in below.reason
+    with pytest.raises(ValueError, match="max_verticality_error"):
+        options = pp.PlannerOptions()
+        options.max_verticality_error = 0.0
+        pp.Planner(robot_model, pp.Scene.builtin("desk", height=0.72), options=options)
+
+
 @pytest.mark.parametrize("a_s,a_g", [(0.0, math.pi / 4), (None, None), (0.0, None)])
 def test_lock_pivot_needs_equal_fixed_angles(desk72, a_s, a_g):
     with pytest.raises(ValueError, match="lock_pivot"):  # a malformed request is refused
@@ -686,6 +718,26 @@ def test_plan_unreachable_goal_fails_with_a_reason(desk72):
     z0 = desk72.model.forward_kinematics(traj.q[0], "tool_frame")[2, 3]
     z1 = desk72.model.forward_kinematics(traj.q[-1], "tool_frame")[2, 3]
     assert z1 > z0
+
+
+def test_a_start_far_outside_the_limits_fails_naming_the_joint(desk72):
+    # A start a little outside is brought back inside and planned; one far outside cannot be
+    # brought back within the motion, and its failure says which joint was outside.
+    names = desk72.model.joint_names
+    i = names.index("odom_x_joint")
+    hi = float(desk72.model.upper[i])
+    goal = [pp.joint_goal({"wrist_3_joint": 0.3})]
+    q0 = desk72.q.copy()
+    q0[i] = hi + 0.5
+    res, traj, _ = desk72.plan(goal, q0=q0)
+    assert res.success, res.reason
+    assert traj.q[-1][i] <= hi
+    q0[i] = hi + 25.0
+    res, traj, _ = desk72.plan(goal, q0=q0)
+    assert not res.success
+    assert traj.q[-1][i] > hi  # still outside when it gave up
+    assert (f"the start had joint 'odom_x_joint' at {hi + 25:g}, outside its limits "
+            f"[{desk72.model.lower[i]:g}, {hi:g}]") in res.reason
 
 
 # -- regression tests of bugs this suite found (debounce per held interval, standstill ties) --------

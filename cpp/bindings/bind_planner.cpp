@@ -262,7 +262,8 @@ void bindPlannerEnumsAndGains(py::module_& m) {
       .value("MaxSteps", PlanStatus::MaxSteps)
       .value("SolverError", PlanStatus::SolverError)
       .value("InvalidInput", PlanStatus::InvalidInput)
-      .value("VerificationFailed", PlanStatus::VerificationFailed);
+      .value("VerificationFailed", PlanStatus::VerificationFailed)
+      .value("NotVertical", PlanStatus::NotVertical);
 
   py::class_<CartesianGains>(m, "CartesianGains", "Gain, caps and tolerances of Cartesian goals.")
       .def(py::init<>())
@@ -299,6 +300,10 @@ void bindPlannerOptions(py::module_& m) {
       .def_readwrite("goal_weight", &PlannerOptions::goal_weight, "Weight of the goals [-].")
       .def_readwrite("pivot_weight", &PlannerOptions::pivot_weight,
                      "Weight of the pivot verticality constraint [-].")
+      .def_readwrite("max_verticality_error", &PlannerOptions::max_verticality_error,
+                     "Largest angle of the held object off vertical in a motion keeping it "
+                     "vertical (or the start's, if larger); beyond it the motion fails "
+                     "NotVertical [rad], > 0 (inf: no check).")
       .def_readwrite("damping", &PlannerOptions::damping, "Regularization of qd [-].")
       .def_readwrite("base_cost", &PlannerOptions::base_cost,
                      "Regularization cost of the base joints relative to the arm [-].")

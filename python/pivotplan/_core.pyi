@@ -568,8 +568,7 @@ class RobotModel:
         """
         Load a URDF file and extract the chain root..tip with ModelOptions (from_urdf takes keyword arguments and a robot config YAML). Raises ValueError naming the file, link, joint or collision element on bad input.
         """
-    @staticmethod
-    def mesh_summary(robot: RobotModel) -> str:
+    def mesh_summary(self) -> str:
         """
         One line per URDF mesh element: what it became and the volume that added.
         """
@@ -2259,10 +2258,13 @@ class PlanStatus:
       InvalidInput
     
       VerificationFailed
+    
+      NotVertical
     """
     Infeasible: typing.ClassVar[PlanStatus]
     InvalidInput: typing.ClassVar[PlanStatus]
     MaxSteps: typing.ClassVar[PlanStatus]
+    NotVertical: typing.ClassVar[PlanStatus]
     SolverError: typing.ClassVar[PlanStatus]
     Stuck: typing.ClassVar[PlanStatus]
     Success: typing.ClassVar[PlanStatus]
@@ -2487,6 +2489,14 @@ class PlannerOptions:
         """
     @max_steps.setter
     def max_steps(self, arg0: typing.SupportsInt | typing.SupportsIndex) -> None:
+        ...
+    @property
+    def max_verticality_error(self) -> float:
+        """
+        Largest angle of the held object off vertical in a motion keeping it vertical (or the start's, if larger); beyond it the motion fails NotVertical [rad], > 0 (inf: no check).
+        """
+    @max_verticality_error.setter
+    def max_verticality_error(self, arg0: typing.SupportsFloat | typing.SupportsIndex) -> None:
         ...
     @property
     def object_margin(self) -> float:
@@ -3074,7 +3084,7 @@ class MotionPlanner:
     """
     Velocity-resolved whole-body planner; plans over a PlanningScene it only reads.
     """
-    def __init__(self, model: RobotModel, options: PlannerOptions = ..., acm: AllowedCollisionMatrix = None) -> None:
+    def __init__(self, model: RobotModel, options: PlannerOptions = ..., acm: AllowedCollisionMatrix | None = None) -> None:
         """
         model: RobotModel (copied); acm: an AllowedCollisionMatrix of this robot to reuse (None: computed, ~0.2 s).
         """
@@ -4828,7 +4838,7 @@ class GraspSim:
         """
         True if the pad centre at slide s = (s_y, s_z) [m] (in T) and object angle theta [rad] lies farther than r [m] outside the object's face (the object has left).
         """
-    def run(self, controller: SlipController, motion: ToolMotion, events: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, str, typing.SupportsFloat | typing.SupportsIndex]], duration: typing.SupportsFloat | typing.SupportsIndex, theta0: typing.SupportsFloat | typing.SupportsIndex = 0.0, force0: typing.SupportsFloat | typing.SupportsIndex = 0.0, correction: PivotCorrection = None, planned_t: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], planned_angle: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = []) -> dict:
+    def run(self, controller: SlipController, motion: ToolMotion, events: collections.abc.Sequence[tuple[typing.SupportsFloat | typing.SupportsIndex, str, typing.SupportsFloat | typing.SupportsIndex]], duration: typing.SupportsFloat | typing.SupportsIndex, theta0: typing.SupportsFloat | typing.SupportsIndex = 0.0, force0: typing.SupportsFloat | typing.SupportsIndex = 0.0, correction: PivotCorrection | None = None, planned_t: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = [], planned_angle: collections.abc.Sequence[typing.SupportsFloat | typing.SupportsIndex] = []) -> dict:
         """
         Run for duration [s]; events = [(t [s], command, value [N])] with command in grasp, hold, slip_avoidance, slip_avoidance_dynamic, pivot, release, open. theta0: initial object angle [rad]; force0: initial squeeze [N] (0: pads just touching). correction: a PivotCorrection closed into the loop, with the plan's pivot angle planned_angle [rad] at times planned_t [s] (motion clock). Returns a dict of arrays at the sensor rate: t, theta, theta_vertical, omega, slip, fn, fn_measured, fn_sa, fn_gp, force_cmd, omega_est, tool_angle, mode (GraspMode ints), wrench0/1 (N x 6), and dropped, drop_time; with a correction also theta_est, theta_planned, correcting (0/1) and corrections (windows opened).
         """

@@ -1,5 +1,6 @@
 #include "pivotplan/planner/collision_limit.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "pivotplan/model/kinematics.hpp"
@@ -38,7 +39,8 @@ double CollisionLimit::margin(const DistancePair& p) const {
 
 int CollisionLimit::addRows(const StepContext& ctx, const std::vector<DistancePair>& pairs,
                             const std::vector<char>& skip, const Eigen::VectorXi& locked,
-                            QpBuilder& builder, std::vector<CollisionRow>* rows) {
+                            QpBuilder& builder, std::vector<CollisionRow>* rows,
+                            const AccelerationLimit* braking) {
   const int n = ctx.model.dof();
   int added = 0;
   if (rows) rows->clear();
@@ -57,7 +59,12 @@ int CollisionLimit::addRows(const StepContext& ctx, const std::vector<DistancePa
     for (auto& [key, r] : relaxed_)  // a relaxed pair's margin rises as it separates
       if (key.first == p.a && key.second == p.b) r = std::max(r, p.distance - 1e-3);
     const double m = margin(p);
-    const double lo = -options_.damper_gain / ctx.dt * (p.distance - m);
+    double lo = -options_.damper_gain / ctx.dt * (p.distance - m);
+    if (braking) {  // the most this pair's dofs can slow its approach: sum |row_i| a_i [m/s^2]
+      double a = 0.0;
+      for (int i = 0; i < n; ++i) a += std::abs(row_[i]) * braking->acceleration(ctx.model, i);
+      lo = std::max(lo, -brakingBound(p.distance - m, a, ctx.dt, options_.damper_gain));
+    }
     if (!builder.addRow(row_, lo, std::numeric_limits<double>::infinity())) break;
     if (rows) rows->push_back({static_cast<int>(k), m});
     ++added;

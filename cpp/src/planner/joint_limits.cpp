@@ -61,13 +61,14 @@ double stoppingSpeed(double room, double a, double dt) {
 // the bound is the stopping speed of room - r* + v*^2 / (2a): the joint brakes at a and enters
 // r* below v* (0.78 v* at gain 0.5), where the damper alone binds. (Checked by stepping: at
 // the bound, braking within a dt is always feasible, for gains 0.01-1; test_joint_limits.)
+}  // namespace
+
 double brakingBound(double room, double a, double dt, double gain) {
   if (!std::isfinite(a) || !(gain > 0)) return std::numeric_limits<double>::infinity();
   const double v_star = a * dt / gain, r_star = v_star * dt / gain;
   if (room <= r_star) return std::numeric_limits<double>::infinity();
   return stoppingSpeed(room - r_star + v_star * v_star / (2.0 * a), a, dt);
 }
-}  // namespace
 
 void JointPositionLimit::apply(const StepContext& ctx, Eigen::Ref<Eigen::VectorXd> lb,
                                Eigen::Ref<Eigen::VectorXd> ub,

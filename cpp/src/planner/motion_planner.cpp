@@ -25,6 +25,7 @@ const char* to_string(PlanStatus s) {
     case PlanStatus::SolverError: return "solver_error";
     case PlanStatus::InvalidInput: return "invalid_input";
     case PlanStatus::VerificationFailed: return "verification_failed";
+    case PlanStatus::NotVertical: return "not_vertical";
   }
   return "?";
 }
@@ -164,6 +165,8 @@ void validatePlannerOptions(const PlannerOptions& o) {
   need(positive(o.goal_weight), "goal_weight", "> 0", o.goal_weight);
   need(o.pivot_weight >= 0 && std::isfinite(o.pivot_weight), "pivot_weight", ">= 0",
        o.pivot_weight);
+  need(o.max_verticality_error > 0 && !std::isnan(o.max_verticality_error), "max_verticality_error",
+       "> 0 (inf: no check)", o.max_verticality_error);
   need(positive(o.base_cost), "base_cost", "> 0", o.base_cost);
   need(positive(o.pivot_cost), "pivot_cost", "> 0", o.pivot_cost);
   need(positive(o.pivot_hold_cost), "pivot_hold_cost", "> 0", o.pivot_hold_cost);
@@ -356,6 +359,20 @@ void integrateStep(const Eigen::VectorXi& locked, double dt, Eigen::VectorXd& qd
   writer.push(t, q);
 }
 
+// "; the start had joint 'j' at v, outside its limits [lo, hi] (...)" for the first joint of q
+// outside its position limits; empty if none. A motion brings such a joint back (the position
+// damper), which a start far outside cannot finish: its failure then names the joint.
+std::string startOutsideLimits(const RobotModel& model, const Eigen::VectorXd& q) {
+  for (int i = 0; i < model.dof(); ++i) {
+    const JointInfo& j = model.joints()[i];
+    if (q[i] >= j.lower && q[i] <= j.upper) continue;
+    return "; the start had joint '" + j.name + "' at " + formatNumber(q[i]) +
+           ", outside its limits [" + formatNumber(j.lower) + ", " + formatNumber(j.upper) +
+           "], which the motion first brings back inside";
+  }
+  return {};
+}
+
 // The result with its status set (its reason is already written), moved out (its step pairs
 // are not copied).
 MotionResult fail(MotionResult&& result, PlanStatus status) {
@@ -393,7 +410,8 @@ void MotionPlanner::stepDistances(PlanningWorkspace& ws, MotionResult& result) {
 
 QpProblem& MotionPlanner::buildStep(const Motion& motion, AxisAlignTask* pivot_task,
                                     const StepContext& ctx, const std::vector<DistancePair>& pairs,
-                                    CollisionLimit& collision, int* used) {
+                                    CollisionLimit& collision, const AccelerationLimit& accel,
+                                    int* used) {
   Stepper& S = *stepper_;
   S.builder.reset(ctx.model.dof(), static_cast<int>(pairs.size()));
   for (const auto& g : motion.goals) S.builder.addTask(*g, ctx);
@@ -402,7 +420,7 @@ QpProblem& MotionPlanner::buildStep(const Motion& motion, AxisAlignTask* pivot_t
   S.builder.addDamping(options_.damping, S.cost);
   QpProblem& qp = S.builder.problem();
   jointVelocityBounds(ctx, options_.limits, Eigen::VectorXi(), qp.lb, qp.ub, S.qd);
-  *used = collision.addRows(ctx, pairs, S.skip, S.locked, S.builder, &S.rows);
+  *used = collision.addRows(ctx, pairs, S.skip, S.locked, S.builder, &S.rows, &accel);
   return S.builder.finish();
 }
 
@@ -436,6 +454,7 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
                     " entries or a non-finite value (the model has " + std::to_string(n) + " dofs)";
     return fail(std::move(result), PlanStatus::InvalidInput);
   }
+  const std::string outside = startOutsideLimits(model, q);
   ws.syncObstacles(obstacles);
   ws.world().resetWarmStart();  // the plan depends on this request alone
   Stepper& S = *stepper_;
@@ -456,6 +475,7 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
       model, {options_.security_margin, options_.object_margin, options_.damper_gain});
   ProgressMonitor progress(options_);
   result.min_distance = std::numeric_limits<double>::infinity();
+  double max_tilt = options_.max_verticality_error;  // [rad], raised to the start's tilt
   if (out.empty()) writer.push(t, q);
 
   for (int step = 0; step <= options_.max_steps; ++step) {
@@ -463,9 +483,21 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     c[0] = Clock::now();
     forwardKinematics(model, ws.data(), q);
     c[1] = Clock::now();
-    if (held)
-      result.max_verticality_error =
-          std::max(result.max_verticality_error, pivotVerticalityError(model, ws.data()));
+    if (held) {
+      // A start already further off is the caller's: the motion may not tilt it further.
+      const double tilt = pivotVerticalityError(model, ws.data());
+      if (step == 0) max_tilt = std::max(max_tilt, tilt);
+      result.max_verticality_error = std::max(result.max_verticality_error, tilt);
+      if (motion.pivot_vertical && tilt > max_tilt) {
+        result.reason = motion.name + ": the held object hangs " + formatNumber(tilt) +
+                        " rad off vertical at step " + std::to_string(step) +
+                        ", more than PlannerOptions.max_verticality_error (" +
+                        formatNumber(options_.max_verticality_error) +
+                        " rad) and than at the start: the pivot constraint gave way to a goal, a "
+                        "limit or an obstacle";
+        return fail(std::move(result), PlanStatus::NotVertical);
+      }
+    }
     bool all_reached = false;
     const double err = goalError(motion, ctx, &all_reached);
     result.final_error = err;
@@ -475,7 +507,7 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     if (all_reached && accel.canStop(ctx, S.qd)) return result;
     if (step == options_.max_steps) {
       result.reason = motion.name + ": goal not reached in " + std::to_string(step) +
-                      " steps (error " + std::to_string(err) + ")";
+                      " steps (error " + std::to_string(err) + ")" + outside;
       return fail(std::move(result), PlanStatus::MaxSteps);
     }
     stepDistances(ws, result);
@@ -487,7 +519,7 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     }
     c[2] = Clock::now();
     int used = 0;
-    QpProblem& problem = buildStep(motion, pivot_task.get(), ctx, pairs, collision, &used);
+    QpProblem& problem = buildStep(motion, pivot_task.get(), ctx, pairs, collision, accel, &used);
     c[3] = Clock::now();
     const QpInfo info = solveStep(ctx, problem, step > 0, result);
     c[4] = Clock::now();
@@ -504,7 +536,7 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
       result.reason = motion.name + ": " + stuck + " " + std::to_string(err) +
                       " short of the goal at step " + std::to_string(step) +
                       " (blocked by a limit or an obstacle; " +
-                      bindingPairs(ws, pairs, S.rows, problem, &S.qd) + ")";
+                      bindingPairs(ws, pairs, S.rows, problem, &S.qd) + ")" + outside;
       return fail(std::move(result), PlanStatus::Stuck);
     }
   }

@@ -163,6 +163,43 @@ TEST(MotionPlanner, LockedPivotHoldsItsAngle) {
   for (const auto& qs : tr.q) ASSERT_DOUBLE_EQ(qs[planner.model().pivotDof()], 0.25);
 }
 
+TEST(MotionPlanner, DrivingAtAWallBrakesWithinTheAccelerationLimits) {
+  // A goal beyond a wall, approached fast: the collision rows bound the approach speed by what
+  // the pair's joints can brake at their acceleration limits (collision_limit.hpp), so no step
+  // needs a hard stop and no sample changes a joint's velocity by more than a dt. Before, the
+  // damper alone let the base run at the wall until its QP was infeasible.
+  PlanningScene scene = test::floorOnly();
+  scene.addObstacle(test::box("wall", {0.05, 3.0, 2.0}, {1.6, 0.0, 1.0}));
+  PlannerOptions o = fastOptions();
+  o.max_steps = 200;
+  MotionPlanner planner(test::robot(), o);
+  const RobotModel& m = planner.model();
+  Motion motion;  // the base at full speed through the wall, the arm held as it is
+  Eigen::VectorXd target = test::startQ(m);
+  target[0] = 3.0;
+  std::vector<int> dofs(m.dof());
+  for (int i = 0; i < m.dof(); ++i) dofs[i] = i;
+  motion.goals.push_back(std::make_shared<JointTask>(dofs, target, 4.0, 2.0));
+  Eigen::VectorXd q = test::startQ(m);
+  Trajectory tr = test::emptyTrajectory(m);
+  double t = 0.0;
+  const MotionResult r = planner.plan(scene, motion, q, tr, t);
+  EXPECT_FALSE(r.ok());  // blocked by the wall
+  EXPECT_EQ(r.hard_stops, 0) << r.reason;
+  EXPECT_GE(r.min_distance, planner.options().security_margin - 1e-3);
+  const AccelerationLimit accel{o.limits.max_acceleration, o.limits.max_base_acceleration};
+  double top = 0.0;
+  for (int k = 1; k + 1 < tr.size(); ++k)
+    for (int i = 0; i < m.dof(); ++i) {
+      const double v0 = (tr.q[k][i] - tr.q[k - 1][i]) / o.dt,
+                   v1 = (tr.q[k + 1][i] - tr.q[k][i]) / o.dt;
+      top = std::max(top, std::abs(v1));
+      EXPECT_LE(std::abs(v1 - v0), accel.acceleration(m, i) * o.dt * (1 + 1e-6))
+          << m.joints()[i].name << " at sample " << k;
+    }
+  EXPECT_GT(top, 0.4);  // it did drive fast at the wall
+}
+
 TEST(MotionPlanner, FailuresComeBackAsStatusesWithReasons) {
   const PlanningScene scene = test::floorOnly();
   MotionPlanner planner(test::robot(), fastOptions());

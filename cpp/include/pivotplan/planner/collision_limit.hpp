@@ -1,7 +1,11 @@
 // The collision limit: one velocity-damper row per pair of geometries closer than the
 // influence distance (Faverjon and Tournassoud, ICRA 1987):
 //   d(distance)/dt = n_W . (v_B - v_A) >= -gain / dt * (d - margin),
-// v_A, v_B the velocities of the witness points (linear Jacobians at p_WA, p_WB). A pair that
+// v_A, v_B the velocities of the witness points (linear Jacobians at p_WA, p_WB). With the
+// joints' acceleration limits a_i also no faster than the pair can still stop before its margin:
+//   d(distance)/dt >= -brakingBound(d - margin, A, dt, gain),  A = sum_i |row_i| a_i [m/s^2],
+// the most its dofs can slow the approach (joint_limits.hpp; the same bound keeps the joints
+// off their position limits), so an obstacle met at speed needs no hard stop. A pair that
 // starts a motion inside its margin but not in contact keeps the distance it had as its margin
 // (it may not get closer), raised as it separates, until it leaves the margin.
 #pragma once
@@ -11,6 +15,7 @@
 #include <Eigen/Core>
 
 #include "pivotplan/collision/collision_world.hpp"
+#include "pivotplan/planner/joint_limits.hpp"
 #include "pivotplan/planner/qp_builder.hpp"
 #include "pivotplan/planner/task.hpp"
 
@@ -33,9 +38,11 @@ class CollisionLimit {
   CollisionLimit(const RobotModel& model, const CollisionLimitOptions& options);
   /// Adds a row per pair (skipping those `skip` marks, pairs no free dof moves, and locked
   /// columns zeroed). Returns the number of rows added; `rows` (if given) gets what each is.
+  /// `braking` (null: none): the acceleration limits the approach speed is bounded by.
   int addRows(const StepContext& ctx, const std::vector<DistancePair>& pairs,
               const std::vector<char>& skip, const Eigen::VectorXi& locked, QpBuilder& builder,
-              std::vector<CollisionRow>* rows = nullptr);
+              std::vector<CollisionRow>* rows = nullptr,
+              const AccelerationLimit* braking = nullptr);
   /// At the first step of a motion: pairs already inside their margin (0 < d < margin) get
   /// their current distance as margin (minus 1 mm of slack).
   void beginMotion(const std::vector<DistancePair>& pairs, const std::vector<char>& skip);

@@ -49,6 +49,12 @@ struct AccelerationLimit {
   bool canStop(const StepContext& ctx, const Eigen::VectorXd& qd) const;
 };
 
+/// The speed bound toward a limit `room` [rad or m] away that lets a dof brake at `a`
+/// [rad/s^2 or m/s^2] in steps of dt [s], together with a damper that may close `gain` of the
+/// room per step: +inf within the damper's own zone (where its braking is within a), and for a
+/// = inf or gain <= 0.
+double brakingBound(double room, double a, double dt, double gain);
+
 struct JointPositionLimit {
   double position_gain = 0.5;
   double position_margin = 1e-3;

@@ -34,6 +34,10 @@ enum class PlanStatus {
   SolverError,         ///< The QP solver failed numerically.
   InvalidInput,        ///< A goal or the start state was unusable (NaN, out of limits, ...).
   VerificationFailed,  ///< The independent check of the finished plan found a collision.
+  /// A held object came further off vertical than PlannerOptions::max_verticality_error and
+  /// than at the motion's start (the pivot constraint lost to a goal, a limit or an
+  /// obstacle): it would swing in the fingers.
+  NotVertical,
 };
 const char* to_string(PlanStatus status);
 
@@ -50,9 +54,14 @@ struct PlannerOptions {
   bool verify = true;           ///< Verify single motions (pick and place always does).
   double goal_weight = 1.0;     ///< Weight of the goals [-].
   double pivot_weight = 100.0;  ///< Weight of the pivot verticality constraint [-].
-  double damping = 1e-3;        ///< Regularization of qd [-] (keeps H positive definite).
-  double base_cost = 3.0;       ///< Regularization cost of the base joints relative to the arm.
-  double pivot_cost = 0.1;      ///< Regularization cost of the pivot joint.
+  /// Largest angle between the held object's grasp-point-to-CoG vector and gravity that a
+  /// motion keeping it vertical (Motion::pivot_vertical) may reach, or its start's angle if
+  /// larger; beyond it the motion fails NotVertical [rad], > 0 (inf: no check). The bundled
+  /// plans stay below 0.013.
+  double max_verticality_error = 0.05;
+  double damping = 1e-3;    ///< Regularization of qd [-] (keeps H positive definite).
+  double base_cost = 3.0;   ///< Regularization cost of the base joints relative to the arm.
+  double pivot_cost = 0.1;  ///< Regularization cost of the pivot joint.
   /// Cost of pivot-joint motion in motions that should keep the grasp angle (Motion::
   /// hold_angle: the pick-and-place lift and, with a free goal angle, the transport): the
   /// gripper then pivots only where it must (insertion), not all along [-].
@@ -101,9 +110,10 @@ struct MotionResult {
   PlanStatus status = PlanStatus::Success;
   std::string reason;
   int steps = 0;
-  double final_error = 0.0;            ///< Largest goal error at the end [m or rad].
-  double max_verticality_error = 0.0;  ///< Largest pivot angle error while held [rad].
-  double min_distance = 0.0;           ///< Smallest distance seen over the motion [m].
+  double final_error = 0.0;  ///< Largest goal error at the end [m or rad].
+  /// Largest pivot angle error while held (pivotVerticalityError at the samples) [rad].
+  double max_verticality_error = 0.0;
+  double min_distance = 0.0;  ///< Smallest distance seen over the motion [m].
   /// Steps whose QP was infeasible within the acceleration limits and that were solved with
   /// braking at 2, 4, 8 times them or unbounded (JointLimitsOptions::max_acceleration); 0 when
   /// the plan keeps them.
@@ -188,7 +198,7 @@ class MotionPlanner {
   void stepDistances(PlanningWorkspace& ws, MotionResult& result);
   QpProblem& buildStep(const Motion& motion, AxisAlignTask* pivot_task, const StepContext& ctx,
                        const std::vector<DistancePair>& pairs, CollisionLimit& collision,
-                       int* used);
+                       const AccelerationLimit& accel, int* used);
   // The step's QP solved into the stepper's qd (warm: from the last solution); an infeasible
   // one again with the braking relaxed (kHardStopScales), counted in result.hard_stops.
   QpInfo solveStep(const StepContext& ctx, QpProblem& problem, bool warm, MotionResult& result);
