@@ -448,8 +448,8 @@ def test_a_held_object_further_off_vertical_than_allowed_fails_the_plan(robot_mo
     below = replan(0.9 * worst)
     assert not below.success and below.status == "NotVertical"
     tilt = float(re.search(r"hangs (\S+) rad off vertical", below.reason).group(1))
-    assert tilt > 0.9 * worst
-    assert "PlannerOptions.max_verticality_error" in below.reason
+    assert tilt == pytest.approx(below.max_verticality_error, rel=1e-5)  # the reported worst
+    assert f"PlannerOptions.max_verticality_error ({0.9 * worst:.6g} rad)" in below.reason
     with pytest.raises(ValueError, match="max_verticality_error"):
         options = pp.PlannerOptions()
         options.max_verticality_error = 0.0

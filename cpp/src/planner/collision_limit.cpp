@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "pivotplan/model/kinematics.hpp"
+#include "pivotplan/planner/joint_limits.hpp"
 
 namespace pivotplan {
 
@@ -40,7 +41,7 @@ double CollisionLimit::margin(const DistancePair& p) const {
 int CollisionLimit::addRows(const StepContext& ctx, const std::vector<DistancePair>& pairs,
                             const std::vector<char>& skip, const Eigen::VectorXi& locked,
                             QpBuilder& builder, std::vector<CollisionRow>* rows,
-                            const AccelerationLimit* braking) {
+                            const Eigen::VectorXd* max_acceleration) {
   const int n = ctx.model.dof();
   int added = 0;
   if (rows) rows->clear();
@@ -60,9 +61,10 @@ int CollisionLimit::addRows(const StepContext& ctx, const std::vector<DistancePa
       if (key.first == p.a && key.second == p.b) r = std::max(r, p.distance - 1e-3);
     const double m = margin(p);
     double lo = -options_.damper_gain / ctx.dt * (p.distance - m);
-    if (braking) {  // the most this pair's dofs can slow its approach: sum |row_i| a_i [m/s^2]
-      double a = 0.0;
-      for (int i = 0; i < n; ++i) a += std::abs(row_[i]) * braking->acceleration(ctx.model, i);
+    if (max_acceleration) {  // the most this pair's dofs can slow its approach [m/s^2]
+      double a = 0.0;        // sum |row_i| a_i over the dofs that move the pair (0 * inf is not 0)
+      for (int i = 0; i < n; ++i)
+        if (row_[i] != 0.0) a += std::abs(row_[i]) * (*max_acceleration)[i];
       lo = std::max(lo, -brakingBound(p.distance - m, a, ctx.dt, options_.damper_gain));
     }
     if (!builder.addRow(row_, lo, std::numeric_limits<double>::infinity())) break;

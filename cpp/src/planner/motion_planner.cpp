@@ -99,6 +99,7 @@ std::string bindingPairs(const PlanningWorkspace& ws, const std::vector<Distance
 struct MotionPlanner::Stepper {
   QpBuilder builder;
   Eigen::VectorXd qd, qd_prev, cost;
+  Eigen::VectorXd max_acceleration;  // per dof, AccelerationLimit::acceleration, set per motion
   Eigen::VectorXi locked;
   std::vector<char> skip;
   std::vector<CollisionRow> rows;
@@ -410,8 +411,7 @@ void MotionPlanner::stepDistances(PlanningWorkspace& ws, MotionResult& result) {
 
 QpProblem& MotionPlanner::buildStep(const Motion& motion, AxisAlignTask* pivot_task,
                                     const StepContext& ctx, const std::vector<DistancePair>& pairs,
-                                    CollisionLimit& collision, const AccelerationLimit& accel,
-                                    int* used) {
+                                    CollisionLimit& collision, int* used) {
   Stepper& S = *stepper_;
   S.builder.reset(ctx.model.dof(), static_cast<int>(pairs.size()));
   for (const auto& g : motion.goals) S.builder.addTask(*g, ctx);
@@ -420,7 +420,7 @@ QpProblem& MotionPlanner::buildStep(const Motion& motion, AxisAlignTask* pivot_t
   S.builder.addDamping(options_.damping, S.cost);
   QpProblem& qp = S.builder.problem();
   jointVelocityBounds(ctx, options_.limits, Eigen::VectorXi(), qp.lb, qp.ub, S.qd);
-  *used = collision.addRows(ctx, pairs, S.skip, S.locked, S.builder, &S.rows, &accel);
+  *used = collision.addRows(ctx, pairs, S.skip, S.locked, S.builder, &S.rows, &S.max_acceleration);
   return S.builder.finish();
 }
 
@@ -470,6 +470,8 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
   const StepContext ctx{model, ws.data(), options_.dt};
   const AccelerationLimit accel{options_.limits.max_acceleration,
                                 options_.limits.max_base_acceleration};
+  S.max_acceleration.resize(n);
+  for (int i = 0; i < n; ++i) S.max_acceleration[i] = accel.acceleration(model, i);
   const bool held = model.hasObject();
   CollisionLimit collision(
       model, {options_.security_margin, options_.object_margin, options_.damper_gain});
@@ -490,11 +492,12 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
       result.max_verticality_error = std::max(result.max_verticality_error, tilt);
       if (motion.pivot_vertical && tilt > max_tilt) {
         result.reason = motion.name + ": the held object hangs " + formatNumber(tilt) +
-                        " rad off vertical at step " + std::to_string(step) +
-                        ", more than PlannerOptions.max_verticality_error (" +
-                        formatNumber(options_.max_verticality_error) +
-                        " rad) and than at the start: the pivot constraint gave way to a goal, a "
-                        "limit or an obstacle";
+                        " rad off vertical at step " + std::to_string(step) + ", more than " +
+                        (max_tilt > options_.max_verticality_error
+                             ? "at the motion's start (" + formatNumber(max_tilt) + " rad)"
+                             : "PlannerOptions.max_verticality_error (" +
+                                   formatNumber(options_.max_verticality_error) + " rad)") +
+                        ": the pivot constraint gave way to a goal, a limit or an obstacle";
         return fail(std::move(result), PlanStatus::NotVertical);
       }
     }
@@ -519,7 +522,7 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     }
     c[2] = Clock::now();
     int used = 0;
-    QpProblem& problem = buildStep(motion, pivot_task.get(), ctx, pairs, collision, accel, &used);
+    QpProblem& problem = buildStep(motion, pivot_task.get(), ctx, pairs, collision, &used);
     c[3] = Clock::now();
     const QpInfo info = solveStep(ctx, problem, step > 0, result);
     c[4] = Clock::now();

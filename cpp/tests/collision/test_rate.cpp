@@ -3,6 +3,7 @@
 // velocities, against central finite differences of the distance when the default robot (with an
 // object) moves along them; with locked dofs, against the motion of the free dofs only. Its lower
 // bound is the velocity damper of collision_limit.hpp with the margin of the pair's kind.
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -153,4 +154,76 @@ TEST(DistanceRate, MatchesFiniteDifferencesOnDefaultRobot) {
             << " self, " << locked_checked << " with the base locked, " << object_env_pairs
             << " object-environment), skipped " << penetrating << " touching or penetrating, "
             << kinks << " at kinks, " << no_row << " with no free dof\n";
+}
+
+// The braking bound of the rows (collision_limit.hpp): with per-dof acceleration limits a, a
+// pair approaches no faster than the speed from which slowing by A dt per step (A = sum |row_i|
+// a_i) stops it before its margin; a dof that does not move the pair leaves its bound alone even
+// with no limit (inf), and a dof that moves it without a limit lifts the bound.
+TEST(DistanceRate, TheBrakingBoundStopsThePairBeforeItsMargin) {
+  RateRig r;
+  const int n = r.model.dof();
+  Eigen::VectorXd q(n);
+  q << 0.1, -0.05, 0.05, 0.0, -1.2, 1.4, -1.8, -1.57, 0.0, 0.3;
+  forwardKinematics(r.model, r.data, q);
+  r.world.update(r.data);
+  std::vector<DistancePair> pairs;
+  r.world.computeDistances(0.5, pairs);
+  const StepContext ctx{r.model, r.data, RateRig::kDt};
+  const Eigen::VectorXi locked = Eigen::VectorXi::Zero(n);
+  Eigen::VectorXd a(n);
+  for (int i = 0; i < n; ++i) a[i] = r.model.isBaseDof(i) ? 1.0 : 3.0;
+  // Row k alone, with the given limits (null: none); its lower bound and coefficients.
+  auto row = [&](std::size_t k, const Eigen::VectorXd* limits,
+                 Eigen::RowVectorXd* coeffs) -> double {
+    std::vector<char> skip(pairs.size(), 1);
+    skip[k] = 0;
+    QpBuilder builder;
+    builder.reset(n, 1);
+    if (r.limit.addRows(ctx, pairs, skip, locked, builder, nullptr, limits) == 0)
+      return std::numeric_limits<double>::quiet_NaN();
+    const QpProblem& qp = builder.finish();
+    if (coeffs) *coeffs = qp.A.row(0);
+    return qp.lbA[0];
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  int braked = 0, untouched = 0;
+  for (std::size_t k = 0; k < pairs.size(); ++k) {
+    const DistancePair& p = pairs[k];
+    Eigen::RowVectorXd c;
+    const double damper = row(k, nullptr, &c);
+    if (std::isnan(damper) || p.distance < 0.05) continue;
+    const double lo = row(k, &a, nullptr);
+    EXPECT_GE(lo, damper - 1e-12) << "the bound only tightens";
+    const double A = c.cwiseAbs().dot(a);
+    const double m = r.limit.margin(p);
+    if (lo > damper + 1e-9) {  // the braking bound binds: simulate the stop
+      ++braked;
+      double room = p.distance - m, v = -lo;
+      while (v > 0) {
+        room -= v * RateRig::kDt;
+        v -= A * RateRig::kDt;
+      }
+      EXPECT_GE(room, -1e-9) << "pair " << k << " overshoots its margin";
+      // Left over: what the damper's zone keeps (a dt^2 / (2 gain^2)), plus one step's rounding.
+      const double g = r.options.damper_gain, dt2 = RateRig::kDt * RateRig::kDt;
+      EXPECT_LT(room, A * dt2 / (2 * g * g) + A * dt2 + 1e-9) << "pair " << k << ": not tight";
+    }
+    Eigen::VectorXd loose = a;  // no limit on the dofs that do not move the pair
+    int moving = -1;
+    for (int i = 0; i < n; ++i) {
+      if (c[i] == 0.0)
+        loose[i] = inf;
+      else
+        moving = i;
+    }
+    if (loose.array().isInf().any()) {
+      ++untouched;
+      EXPECT_EQ(row(k, &loose, nullptr), lo) << "pair " << k;
+    }
+    loose[moving] = inf;  // one that moves it, unlimited: any approach can still stop
+    EXPECT_EQ(row(k, &loose, nullptr), damper) << "pair " << k;
+  }
+  EXPECT_GT(braked, 3);
+  EXPECT_GT(untouched, 3);
 }

@@ -5,7 +5,10 @@
 // joints' acceleration limits a_i also no faster than the pair can still stop before its margin:
 //   d(distance)/dt >= -brakingBound(d - margin, A, dt, gain),  A = sum_i |row_i| a_i [m/s^2],
 // the most its dofs can slow the approach (joint_limits.hpp; the same bound keeps the joints
-// off their position limits), so an obstacle met at speed needs no hard stop. A pair that
+// off their position limits). This removes most hard stops (MotionResult::hard_stops), not all:
+// a pair may come within the influence distance faster than the bound there, and A counts a
+// rotation's lever at the witness point as braking, which a face-on contact does not get whole
+// (the closest point moves along the face instead). A pair that
 // starts a motion inside its margin but not in contact keeps the distance it had as its margin
 // (it may not get closer), raised as it separates, until it leaves the margin.
 #pragma once
@@ -15,7 +18,6 @@
 #include <Eigen/Core>
 
 #include "pivotplan/collision/collision_world.hpp"
-#include "pivotplan/planner/joint_limits.hpp"
 #include "pivotplan/planner/qp_builder.hpp"
 #include "pivotplan/planner/task.hpp"
 
@@ -38,11 +40,12 @@ class CollisionLimit {
   CollisionLimit(const RobotModel& model, const CollisionLimitOptions& options);
   /// Adds a row per pair (skipping those `skip` marks, pairs no free dof moves, and locked
   /// columns zeroed). Returns the number of rows added; `rows` (if given) gets what each is.
-  /// `braking` (null: none): the acceleration limits the approach speed is bounded by.
+  /// `max_acceleration` (null: no braking bound): per dof, the acceleration limit a_i the
+  /// approach speed is bounded by [rad/s^2 or m/s^2], inf where none.
   int addRows(const StepContext& ctx, const std::vector<DistancePair>& pairs,
               const std::vector<char>& skip, const Eigen::VectorXi& locked, QpBuilder& builder,
               std::vector<CollisionRow>* rows = nullptr,
-              const AccelerationLimit* braking = nullptr);
+              const Eigen::VectorXd* max_acceleration = nullptr);
   /// At the first step of a motion: pairs already inside their margin (0 < d < margin) get
   /// their current distance as margin (minus 1 mm of slack).
   void beginMotion(const std::vector<DistancePair>& pairs, const std::vector<char>& skip);

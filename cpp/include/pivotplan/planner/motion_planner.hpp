@@ -36,7 +36,7 @@ enum class PlanStatus {
   VerificationFailed,  ///< The independent check of the finished plan found a collision.
   /// A held object came further off vertical than PlannerOptions::max_verticality_error and
   /// than at the motion's start (the pivot constraint lost to a goal, a limit or an
-  /// obstacle): it would swing in the fingers.
+  /// obstacle): it would swing in the fingers (with the pivot locked: be carried tilted).
   NotVertical,
 };
 const char* to_string(PlanStatus status);
@@ -57,7 +57,8 @@ struct PlannerOptions {
   /// Largest angle between the held object's grasp-point-to-CoG vector and gravity that a
   /// motion keeping it vertical (Motion::pivot_vertical) may reach, or its start's angle if
   /// larger; beyond it the motion fails NotVertical [rad], > 0 (inf: no check). The bundled
-  /// plans stay below 0.013.
+  /// grids' plans reach at most 0.0132 (shelf D, free angles). With Motion::lock_pivot the
+  /// object is held rigidly, so it is carried tilted rather than swinging.
   double max_verticality_error = 0.05;
   double damping = 1e-3;    ///< Regularization of qd [-] (keeps H positive definite).
   double base_cost = 3.0;   ///< Regularization cost of the base joints relative to the arm.
@@ -198,7 +199,7 @@ class MotionPlanner {
   void stepDistances(PlanningWorkspace& ws, MotionResult& result);
   QpProblem& buildStep(const Motion& motion, AxisAlignTask* pivot_task, const StepContext& ctx,
                        const std::vector<DistancePair>& pairs, CollisionLimit& collision,
-                       const AccelerationLimit& accel, int* used);
+                       int* used);
   // The step's QP solved into the stepper's qd (warm: from the last solution); an infeasible
   // one again with the braking relaxed (kHardStopScales), counted in result.hard_stops.
   QpInfo solveStep(const StepContext& ctx, QpProblem& problem, bool warm, MotionResult& result);
