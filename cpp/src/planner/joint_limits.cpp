@@ -54,6 +54,7 @@ double stoppingSpeed(double room, double a, double dt) {
   if (!(room > 0)) return 0.0;
   return a * (std::sqrt(0.25 * dt * dt + 2.0 * room / a) - 0.5 * dt);
 }
+}  // namespace
 
 // The speed bound toward a limit `room` [rad or m] away that lets the joint brake at a
 // [rad/s^2 or m/s^2] at most, together with the damper gain room / dt. The damper slows by
@@ -61,8 +62,6 @@ double stoppingSpeed(double room, double a, double dt) {
 // the bound is the stopping speed of room - r* + v*^2 / (2a): the joint brakes at a and enters
 // r* below v* (0.78 v* at gain 0.5), where the damper alone binds. (Checked by stepping: at
 // the bound, braking within a dt is always feasible, for gains 0.01-1; test_joint_limits.)
-}  // namespace
-
 double brakingBound(double room, double a, double dt, double gain) {
   if (!std::isfinite(a) || !(gain > 0)) return std::numeric_limits<double>::infinity();
   const double v_star = a * dt / gain, r_star = v_star * dt / gain;
