@@ -12,6 +12,7 @@ tests/test_bindings.py checks the committed stub for both.
 """
 from __future__ import annotations
 
+import os
 import re
 import subprocess
 import sys
@@ -64,7 +65,7 @@ def main() -> int:
     with tempfile.TemporaryDirectory() as tmp:
         subprocess.run([sys.executable, "-m", "pybind11_stubgen", "pivotplan._core", "-o", tmp],
                        check=True, cwd=ROOT / "python",
-                       env={**__import__("os").environ, "PYTHONPATH": str(ROOT / "python")})
+                       env={**os.environ, "PYTHONPATH": str(ROOT / "python")})
         text = (Path(tmp) / "pivotplan" / "_core.pyi").read_text()
     STUB.write_text(fix(text, python_methods(_core)))
     print(f"wrote {STUB}")

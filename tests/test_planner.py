@@ -232,9 +232,9 @@ def robot_model():
     return pp.RobotModel.default()
 
 
-def planner_with_items(robot_model, scene):
+def planner_with_items(robot_model, scene, options=None):
     """A planner whose scene has each assigned object standing at its pick spot."""
-    planner = pp.Planner(robot_model, scene)
+    planner = pp.Planner(robot_model, scene, options=options)
     for name, (pick, _) in scene.assignments.items():
         scene.put(planner.knowledge[name], pick)
     return planner
@@ -435,11 +435,8 @@ def test_a_held_object_further_off_vertical_than_allowed_fails_the_plan(robot_mo
     def replan(limit):
         options = pp.PlannerOptions()
         options.max_verticality_error = limit
-        scene = pp.Scene.builtin("desk", height=0.72)
-        planner = pp.Planner(robot_model, scene, options=options)
-        for name, (pick, _) in scene.assignments.items():
-            scene.put(planner.knowledge[name], pick)
-        return planner.plan_pick_and_place("E")
+        return planner_with_items(robot_model, pp.Scene.builtin("desk", height=0.72),
+                                  options).plan_pick_and_place("E")
 
     above = replan(1.1 * worst)
     assert above.success, above.reason

@@ -28,6 +28,15 @@ void checkConfiguration(const RobotModel& model, const Eigen::Ref<const Eigen::V
                        "') is not finite");
 }
 
+int firstOutsideLimits(const RobotModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       double tolerance) {
+  for (Eigen::Index i = 0; i < q.size(); ++i) {
+    const JointInfo& j = model.joints()[i];
+    if (!(q[i] >= j.lower - tolerance && q[i] <= j.upper + tolerance)) return static_cast<int>(i);
+  }
+  return -1;
+}
+
 namespace {
 // Motion of a joint about/along a unit axis, composed on the right of X (in place).
 inline void applyJoint(Eigen::Isometry3d& X, JointType type, const Eigen::Vector3d& axis,

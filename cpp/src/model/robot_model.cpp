@@ -162,6 +162,10 @@ void RobotModel::finalize() {
     for (const std::string& fj : options_.finger_joints)
       if (b.joint_name == fj) b.frozen_value = half;
   }
+  base_dof_.assign(joints_.size(), 0);
+  for (std::size_t i = 0; i < joints_.size(); ++i)
+    for (const auto& name : options_.base_joints)
+      if (joints_[i].name == name) base_dof_[i] = 1;
   supports_.assign(bodies_.size(), {});
   for (std::size_t i = 0; i < bodies_.size(); ++i) {
     for (int k = static_cast<int>(i); k >= 0; k = bodies_[k].parent)
@@ -182,10 +186,5 @@ void RobotModel::finalize() {
 }  // namespace pivotplan
 
 namespace pivotplan {
-bool RobotModel::isBaseDof(int i) const {
-  if (i < 0 || i >= dof()) return false;
-  for (const auto& name : options_.base_joints)
-    if (joints_[i].name == name) return true;
-  return false;
-}
+bool RobotModel::isBaseDof(int i) const { return i >= 0 && i < dof() && base_dof_[i]; }
 }  // namespace pivotplan

@@ -364,14 +364,31 @@ void integrateStep(const Eigen::VectorXi& locked, double dt, Eigen::VectorXd& qd
 // outside its position limits; empty if none. A motion brings such a joint back (the position
 // damper), which a start far outside cannot finish: its failure then names the joint.
 std::string startOutsideLimits(const RobotModel& model, const Eigen::VectorXd& q) {
-  for (int i = 0; i < model.dof(); ++i) {
-    const JointInfo& j = model.joints()[i];
-    if (q[i] >= j.lower && q[i] <= j.upper) continue;
-    return "; the start had joint '" + j.name + "' at " + formatNumber(q[i]) +
-           ", outside its limits [" + formatNumber(j.lower) + ", " + formatNumber(j.upper) +
-           "], which the motion first brings back inside";
-  }
-  return {};
+  const int i = firstOutsideLimits(model, q);
+  if (i < 0) return {};
+  const JointInfo& j = model.joints()[i];
+  return "; the start had joint '" + j.name + "' at " + formatNumber(q[i]) +
+         ", outside its limits [" + formatNumber(j.lower) + ", " + formatNumber(j.upper) +
+         "], which the motion first brings back inside";
+}
+
+// The held object's tilt off vertical at the current kinematics [rad], kept in
+// result.max_verticality_error. True, with the reason written, if a motion keeping the object
+// vertical tilts it beyond `limit` [rad], which step 0 raises to the start's tilt (a start
+// already further off is the caller's: the motion may not tilt it further).
+bool tiltedTooFar(const RobotModel& model, const KinematicsData& data, const Motion& motion,
+                  int step, double option, double& limit, MotionResult& result) {
+  const double tilt = pivotVerticalityError(model, data);
+  if (step == 0) limit = std::max(limit, tilt);
+  result.max_verticality_error = std::max(result.max_verticality_error, tilt);
+  if (!motion.pivot_vertical || tilt <= limit) return false;
+  result.reason =
+      motion.name + ": the held object hangs " + formatNumber(tilt) + " rad off vertical at step " +
+      std::to_string(step) + ", more than " +
+      (limit > option ? "at the motion's start (" + formatNumber(limit) + " rad)"
+                      : "PlannerOptions.max_verticality_error (" + formatNumber(option) + " rad)") +
+      ": the pivot constraint gave way to a goal, a limit or an obstacle";
+  return true;
 }
 
 // The result with its status set (its reason is already written), moved out (its step pairs
@@ -485,22 +502,9 @@ MotionResult MotionPlanner::plan(PlanningWorkspace& ws, const std::vector<Obstac
     c[0] = Clock::now();
     forwardKinematics(model, ws.data(), q);
     c[1] = Clock::now();
-    if (held) {
-      // A start already further off is the caller's: the motion may not tilt it further.
-      const double tilt = pivotVerticalityError(model, ws.data());
-      if (step == 0) max_tilt = std::max(max_tilt, tilt);
-      result.max_verticality_error = std::max(result.max_verticality_error, tilt);
-      if (motion.pivot_vertical && tilt > max_tilt) {
-        result.reason = motion.name + ": the held object hangs " + formatNumber(tilt) +
-                        " rad off vertical at step " + std::to_string(step) + ", more than " +
-                        (max_tilt > options_.max_verticality_error
-                             ? "at the motion's start (" + formatNumber(max_tilt) + " rad)"
-                             : "PlannerOptions.max_verticality_error (" +
-                                   formatNumber(options_.max_verticality_error) + " rad)") +
-                        ": the pivot constraint gave way to a goal, a limit or an obstacle";
-        return fail(std::move(result), PlanStatus::NotVertical);
-      }
-    }
+    if (held && tiltedTooFar(model, ws.data(), motion, step, options_.max_verticality_error,
+                             max_tilt, result))
+      return fail(std::move(result), PlanStatus::NotVertical);
     bool all_reached = false;
     const double err = goalError(motion, ctx, &all_reached);
     result.final_error = err;

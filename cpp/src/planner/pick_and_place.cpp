@@ -224,14 +224,13 @@ Executive::Executive(MotionPlanner& planner, const PlanningScene& scene,
                      " dofs (set it, or give PickAndPlaceRequest.q0)");
   // The start reaches the collision world through the kinematics: within the joint limits
   // (a prismatic base at 1e10 m would make FCL's distance queries abort).
-  for (int i = 0; i < base.robotDof(); ++i) {
+  if (const int i = firstOutsideLimits(base, q_, 1e-6); i >= 0) {
     const JointInfo& j = base.joints()[i];
-    if (!(q_[i] >= j.lower - 1e-6 && q_[i] <= j.upper + 1e-6))
-      throw InputError(std::string("pick and place: the start configuration (") +
-                       (req.q0.size() ? "PickAndPlaceRequest.q0" : "the scene's robot state") +
-                       ") has joint '" + j.name + "' at " + std::to_string(q_[i]) +
-                       ", outside its limits [" + std::to_string(j.lower) + ", " +
-                       std::to_string(j.upper) + "]");
+    throw InputError(std::string("pick and place: the start configuration (") +
+                     (req.q0.size() ? "PickAndPlaceRequest.q0" : "the scene's robot state") +
+                     ") has joint '" + j.name + "' at " + std::to_string(q_[i]) +
+                     ", outside its limits [" + std::to_string(j.lower) + ", " +
+                     std::to_string(j.upper) + "]");
   }
   open_ = std::min(req.object.width + req.open_margin, base.options().max_gripper_opening);
   RobotModel free_model = base;

@@ -31,6 +31,11 @@ struct KinematicsData {
 /// Checks that q has model.dof() finite entries; throws InputError naming the bad index.
 void checkConfiguration(const RobotModel& model, const Eigen::Ref<const Eigen::VectorXd>& q);
 
+/// The first dof i < q.size() (<= model.dof()) whose q[i] lies outside its position limits by
+/// more than `tolerance` [rad or m] (NaN counts as outside), or -1 if none.
+int firstOutsideLimits(const RobotModel& model, const Eigen::Ref<const Eigen::VectorXd>& q,
+                       double tolerance = 0.0);
+
 /// Poses of all bodies for configuration q [rad, m]. Does not check q (see checkConfiguration).
 void forwardKinematics(const RobotModel& model, KinematicsData& data,
                        const Eigen::Ref<const Eigen::VectorXd>& q);

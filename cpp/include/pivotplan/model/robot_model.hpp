@@ -204,7 +204,7 @@ class RobotModel {
  private:
   friend struct UrdfBuilder;  // the URDF loader's steps (urdf_loader.cpp)
   RobotModel() = default;
-  void finalize();  // recompute supports_, frozen values and geometry lists
+  void finalize();  // recompute supports_, frozen values, base flags and geometry lists
 
   std::string source_;
   std::string urdf_;
@@ -212,6 +212,7 @@ class RobotModel {
   std::vector<JointInfo> joints_;
   std::unordered_map<std::string, int> body_index_;
   std::vector<std::vector<int>> supports_;
+  std::vector<char> base_dof_;  // per dof: one of options_.base_joints (the planner asks per step)
   std::vector<CollisionGeometry> link_geometries_;
   std::vector<CollisionGeometry> geometries_;
   std::vector<std::string> chain_segments_;
